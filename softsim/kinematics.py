@@ -1,0 +1,315 @@
+"""Constant-curvature kinematics and tendon maps (SPEC 2-3), vectorised over configurations.
+
+A configuration is an array ``(..., n, 2)`` of (theta, phi) per segment, proximal first: bending
+angle theta (rad) and bending-plane angle phi (rad, about the segment base z axis). Frames are
+4x4 homogeneous transforms ``(..., 4, 4)``; the z axis is the backbone tangent. Segment frames are
+twist-free (``Rz(phi) Ry(theta) Rz(-phi)``), so a tendon hole keeps its angle in every disc.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from softsim.design import ArmDesign
+
+
+def sinc(x: np.ndarray | float) -> np.ndarray:
+    """sin(x)/x with sinc(0) = 1, stable at 0."""
+    return np.sinc(np.asarray(x, dtype=float) / np.pi)
+
+
+def arc_rotation(vartheta: np.ndarray, phi: np.ndarray) -> np.ndarray:
+    """Rotation Rz(phi) Ry(vartheta) Rz(-phi): a turn by vartheta about (-sin phi, cos phi, 0)."""
+    vt, ph = np.broadcast_arrays(np.asarray(vartheta, float), np.asarray(phi, float))
+    c, s = np.cos(vt), np.sin(vt)
+    cp, sp = np.cos(ph), np.sin(ph)
+    r = np.empty((*vt.shape, 3, 3))
+    r[..., 0, 0] = cp * cp * c + sp * sp
+    r[..., 0, 1] = sp * cp * (c - 1.0)
+    r[..., 0, 2] = cp * s
+    r[..., 1, 0] = r[..., 0, 1]
+    r[..., 1, 1] = sp * sp * c + cp * cp
+    r[..., 1, 2] = sp * s
+    r[..., 2, 0] = -cp * s
+    r[..., 2, 1] = -sp * s
+    r[..., 2, 2] = c
+    return r
+
+
+def arc_position(vartheta: np.ndarray, phi: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """End point of an arc of length u turning by vartheta in plane phi (half-angle form)."""
+    vt, ph, uu = np.broadcast_arrays(
+        np.asarray(vartheta, float), np.asarray(phi, float), np.asarray(u, float)
+    )
+    h = 0.5 * vt
+    chord = uu * sinc(h)
+    sh = np.sin(h)
+    return np.stack([chord * np.cos(ph) * sh, chord * np.sin(ph) * sh, chord * np.cos(h)], axis=-1)
+
+
+def arc_tangent(vartheta: np.ndarray, phi: np.ndarray) -> np.ndarray:
+    """Backbone tangent after turning by vartheta in plane phi."""
+    vt, ph = np.broadcast_arrays(np.asarray(vartheta, float), np.asarray(phi, float))
+    s = np.sin(vt)
+    return np.stack([np.cos(ph) * s, np.sin(ph) * s, np.cos(vt)], axis=-1)
+
+
+def arc_transform(
+    theta: np.ndarray | float,
+    phi: np.ndarray | float,
+    length: np.ndarray | float,
+    u: np.ndarray | float | None = None,
+) -> np.ndarray:
+    """Pose of the cross-section at arc length u of one segment, relative to its base (SPEC 2.1).
+
+    Args:
+        theta: bending angle of the whole segment (rad).
+        phi: bending plane (rad).
+        length: segment arc length L (m).
+        u: arc length along the segment (m); defaults to L (the segment's end frame).
+    Returns:
+        ``(..., 4, 4)`` homogeneous transforms, broadcast over the inputs.
+    """
+    theta = np.asarray(theta, float)
+    length = np.asarray(length, float)
+    uu = length if u is None else np.asarray(u, float)
+    vt = theta * (uu / length)
+    rot = arc_rotation(vt, phi)
+    pos = arc_position(vt, phi, uu)
+    t = np.zeros((*rot.shape[:-2], 4, 4))
+    t[..., :3, :3] = rot
+    t[..., :3, 3] = pos
+    t[..., 3, 3] = 1.0
+    return t
+
+
+def chain_frames(
+    config: np.ndarray, lengths: np.ndarray, base: np.ndarray | None = None
+) -> np.ndarray:
+    """Frames T_0..T_n at the segment ends of a chain (SPEC 2.2).
+
+    Args:
+        config: ``(..., n, 2)`` (theta, phi) per segment.
+        lengths: ``(n,)`` segment lengths (m).
+        base: ``(..., 4, 4)`` base pose T_0; identity by default.
+    Returns:
+        ``(..., n + 1, 4, 4)``.
+    """
+    q = np.asarray(config, float)
+    seg = arc_transform(q[..., 0], q[..., 1], np.asarray(lengths, float))
+    n = q.shape[-2]
+    frames = np.empty((*q.shape[:-2], n + 1, 4, 4))
+    frames[..., 0, :, :] = np.eye(4) if base is None else base
+    for i in range(n):
+        frames[..., i + 1, :, :] = frames[..., i, :, :] @ seg[..., i, :, :]
+    return frames
+
+
+def tip_position(
+    config: np.ndarray, lengths: np.ndarray, base: np.ndarray | None = None
+) -> np.ndarray:
+    """Tip point of the chain, ``(..., 3)``."""
+    return chain_frames(config, lengths, base)[..., -1, :3, 3]
+
+
+def body_samples(
+    config: np.ndarray,
+    lengths: np.ndarray,
+    m: int = 41,
+    base: np.ndarray | None = None,
+    frames: np.ndarray | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Backbone points and tangents, m equally spaced per segment including both ends.
+
+    Returns:
+        ``points, tangents``, each ``(..., n, m, 3)``.
+    """
+    q = np.asarray(config, float)
+    lengths = np.asarray(lengths, float)
+    if frames is None:
+        frames = chain_frames(q, lengths, base)
+    frac = np.linspace(0.0, 1.0, m)
+    vt = q[..., :, 0, None] * frac
+    ph = np.broadcast_to(q[..., :, 1, None], vt.shape)
+    local_p = arc_position(vt, ph, lengths[:, None] * frac)
+    local_t = arc_tangent(vt, ph)
+    rot = frames[..., :-1, None, :3, :3]
+    org = frames[..., :-1, None, :3, 3]
+    pts = np.einsum("...ij,...j->...i", rot, local_p) + org
+    tan = np.einsum("...ij,...j->...i", rot, local_t)
+    return pts, tan
+
+
+def p1(b: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Primitive P1: the arc from the origin, tangent to +z, that ends at point b (SPEC 2.3).
+
+    Returns:
+        ``theta, phi, ell``: bending angle in [0, 2pi), plane (0 when b is on the axis), and the
+        arc length that arc needs (infinite for points straight behind the base).
+    """
+    b = np.asarray(b, float)
+    bx, by, bz = b[..., 0], b[..., 1], b[..., 2]
+    rho = np.hypot(bx, by)
+    phi = np.where(rho > 0.0, np.arctan2(by, bx), 0.0)
+    theta = 2.0 * np.arctan2(rho, bz)
+    norm = np.sqrt(rho * rho + bz * bz)
+    s = sinc(0.5 * theta)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ell = np.where(s > 0.0, norm / np.where(s > 0.0, s, 1.0), np.inf)
+    return theta, phi, ell
+
+
+def bending_vectors(config: np.ndarray) -> np.ndarray:
+    """w = theta (cos phi, sin phi) per segment, ``(..., n, 2)``."""
+    q = np.asarray(config, float)
+    return q[..., 0, None] * np.stack([np.cos(q[..., 1]), np.sin(q[..., 1])], axis=-1)
+
+
+def config_from_bending(w: np.ndarray, previous_phi: np.ndarray | None = None) -> np.ndarray:
+    """Inverse of :func:`bending_vectors`, canonical theta >= 0.
+
+    Where theta = 0 the plane is undefined: it is set to ``previous_phi`` if given, else 0.
+    """
+    w = np.asarray(w, float)
+    theta = np.hypot(w[..., 0], w[..., 1])
+    phi = np.arctan2(w[..., 1], w[..., 0])
+    fill = 0.0 if previous_phi is None else previous_phi
+    phi = np.where(theta > 0.0, phi, fill)
+    return np.stack([theta, phi], axis=-1)
+
+
+def canonical(config: np.ndarray) -> np.ndarray:
+    """Map (theta, phi) to theta >= 0 and phi in (-pi, pi]; phi = 0 where theta = 0."""
+    q = np.asarray(config, float)
+    theta = q[..., 0]
+    phi = np.where(theta < 0.0, q[..., 1] + np.pi, q[..., 1])
+    theta = np.abs(theta)
+    phi = np.pi - np.mod(np.pi - phi, 2.0 * np.pi)
+    phi = np.where(theta > 0.0, phi, 0.0)
+    return np.stack([theta, phi], axis=-1)
+
+
+def _hole_directions(design: ArmDesign) -> tuple[np.ndarray, np.ndarray]:
+    a = design.angles
+    return np.cos(a), np.sin(a)
+
+
+def tendon_dl(config: np.ndarray, design: ArmDesign) -> np.ndarray:
+    """Tendon length changes of the continuous CC model (SPEC 3.2), ``(..., n, k)`` in metres.
+
+    Tendon (i, j) runs through segments 1..i and is anchored at the last disc of segment i.
+    Negative = shortened (pulled).
+    """
+    w_cum = np.cumsum(bending_vectors(config), axis=-2)
+    c, s = _hole_directions(design)
+    return -design.pitch_radius * (c * w_cum[..., :, None, 0] + s * w_cum[..., :, None, 1])
+
+
+def _pinv_blocks(design: ArmDesign) -> np.ndarray:
+    c, s = _hole_directions(design)
+    a = -design.pitch_radius * np.stack([c, s], axis=-1)
+    return np.linalg.pinv(a)
+
+
+def config_from_tendon_dl(dl: np.ndarray, design: ArmDesign) -> np.ndarray:
+    """Configuration from tendon length changes (SPEC 3.4), least squares per segment."""
+    dl = np.asarray(dl, float)
+    expected = (design.n_segments, design.tendons_per_segment)
+    if dl.shape[-2:] != expected:
+        raise ValueError(f"tendon_dl: expected trailing shape {expected}, got {dl.shape}")
+    w_cum = np.einsum("nak,...nk->...na", _pinv_blocks(design), dl)
+    w = np.diff(w_cum, axis=-2, prepend=np.zeros_like(w_cum[..., :1, :]))
+    return config_from_bending(w)
+
+
+def motor_dl(dl: np.ndarray, design: ArmDesign) -> np.ndarray:
+    """Motor coordinates (SPEC 3.3): the first tendon of each antagonistic pair.
+
+    With pairs (k even, opposite holes) one motor drives both members, so the motor coordinate is
+    the first member's change, ``(..., n, k/2)``. Without pairs every tendon has its own motor and
+    the tendon changes are returned unchanged.
+    """
+    dl = np.asarray(dl, float)
+    if design.antagonistic_pairs:
+        return dl[..., : design.tendons_per_segment // 2].copy()
+    return dl.copy()
+
+
+def tendon_dl_from_motor(m: np.ndarray, design: ArmDesign) -> np.ndarray:
+    """Tendon changes from motor coordinates: each pair's partner moves by the opposite amount."""
+    m = np.asarray(m, float)
+    if design.antagonistic_pairs:
+        return np.concatenate([m, -m], axis=-1)
+    return m.copy()
+
+
+def config_from_motor_dl(m: np.ndarray, design: ArmDesign) -> np.ndarray:
+    """Configuration from motor coordinates (SPEC 3.4, two-motor form)."""
+    return config_from_tendon_dl(tendon_dl_from_motor(m, design), design)
+
+
+def _discrete_factors(theta: np.ndarray, design: ArmDesign) -> tuple[np.ndarray, np.ndarray]:
+    """sinc(x) and cos(y)/sinc(y) for x = theta/(2N), y = x/m of the disc chain."""
+    x = 0.5 * theta / design.vertebrae_per_segment
+    y = x / design.links_per_vertebra
+    return sinc(x), np.cos(y) / sinc(y)
+
+
+def chord_tendon_dl(config: np.ndarray, design: ArmDesign) -> np.ndarray:
+    """Tendon length changes of the physics model's disc chain (per-vertebra chord map).
+
+    The physics model (``softsim.mjcf``) splits each segment into N discs
+    (``vertebrae_per_segment``) with m rigid links between neighbours (``links_per_vertebra``),
+    joined by joints midway along the backbone, and routes each tendon straight from disc to
+    disc. With every joint of segment k turned by theta_k/(N m) in plane phi_k, the discs lie on
+    a circle and the tendon length in that segment is ``sinc(x) (L_k cos(y)/sinc(y) - c theta_k)``
+    with x = theta_k/(2N), y = x/m and c = r cos(beta - phi_k). For m -> infinity this is SPEC
+    3.3's polyline formula; for N -> infinity it is the continuous map of :func:`tendon_dl`.
+    Shape ``(..., n, k)``.
+    """
+    q = np.asarray(config, float)
+    theta, phi = q[..., 0], q[..., 1]
+    lengths = design.lengths
+    sx, fy = _discrete_factors(theta, design)
+    beta = design.angles
+    n = design.n_segments
+    c = design.pitch_radius * np.cos(beta[:, None, :] - phi[..., None, :, None])
+    per_seg = (
+        sx[..., None, :, None]
+        * ((lengths * fy)[..., None, :, None] - c * theta[..., None, :, None])
+        - lengths[:, None]
+    )
+    mask = np.tril(np.ones((n, n)))[:, :, None]
+    return np.sum(per_seg * mask, axis=-2)
+
+
+def discrete_arc_lengths(config: np.ndarray, design: ArmDesign) -> np.ndarray:
+    """Arc length of the circle through the disc centres of each segment, ``(..., n)``.
+
+    Joints spaced h/m along a chain of total length L, all turned equally, put the body centres on a
+    circle slightly shorter than L: ``L cos(delta/2)/sinc(delta/2)``, delta = theta/(N m).
+    """
+    theta = np.asarray(config, float)[..., 0]
+    delta = theta / (design.vertebrae_per_segment * design.links_per_vertebra)
+    return design.lengths * np.cos(0.5 * delta) / sinc(0.5 * delta)
+
+
+def vertebra_frames(
+    config: np.ndarray, design: ArmDesign, base: np.ndarray | None = None
+) -> np.ndarray:
+    """Frames of the base disc and every disc of the physics chain, ``(..., n N + 1, 4, 4)``.
+
+    Assumes each joint of segment k turns by theta_k/(N m) in plane phi_k, which places the discs of
+    a segment on a circle of length :func:`discrete_arc_lengths`; disc frames are tangent to it.
+    """
+    q = np.asarray(config, float)
+    n_disc = design.vertebrae_per_segment
+    eff = discrete_arc_lengths(q, design)
+    frames = chain_frames(q, eff, base)
+    frac = np.arange(1, n_disc + 1) / n_disc
+    local = arc_transform(
+        q[..., :, 0, None] * frac, q[..., :, 1, None], eff[..., :, None], eff[..., :, None] * frac
+    )
+    discs = frames[..., :-1, None, :, :] @ local
+    out = np.concatenate([frames[..., :1, :, :], discs.reshape(*q.shape[:-2], -1, 4, 4)], axis=-3)
+    return out
