@@ -154,8 +154,9 @@ def p1(b: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     theta = 2.0 * np.arctan2(rho, bz)
     norm = np.sqrt(rho * rho + bz * bz)
     s = sinc(0.5 * theta)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        ell = np.where(s > 0.0, norm / np.where(s > 0.0, s, 1.0), np.inf)
+    # sinc(pi) is 4e-17 in floating point: a point straight behind the base needs no finite arc.
+    ok = s > 1e-12
+    ell = np.where(ok, norm / np.where(ok, s, 1.0), np.inf)
     return theta, phi, ell
 
 
@@ -202,7 +203,14 @@ def tendon_dl(config: np.ndarray, design: ArmDesign) -> np.ndarray:
     """
     w_cum = np.cumsum(bending_vectors(config), axis=-2)
     c, s = _hole_directions(design)
-    return -design.pitch_radius * (c * w_cum[..., :, None, 0] + s * w_cum[..., :, None, 1])
+    if design.antagonistic_pairs:
+        # Opposite holes change by exactly opposite amounts (SPEC 3.3); compute one half.
+        half = design.tendons_per_segment // 2
+        c, s = c[:, :half], s[:, :half]
+    dl = -design.pitch_radius * (c * w_cum[..., :, None, 0] + s * w_cum[..., :, None, 1])
+    if design.antagonistic_pairs:
+        dl = np.concatenate([dl, -dl], axis=-1)
+    return dl
 
 
 def _pinv_blocks(design: ArmDesign) -> np.ndarray:
@@ -308,7 +316,7 @@ def vertebra_frames(
     frames = chain_frames(q, eff, base)
     frac = np.arange(1, n_disc + 1) / n_disc
     local = arc_transform(
-        q[..., :, 0, None] * frac, q[..., :, 1, None], eff[..., :, None], eff[..., :, None] * frac
+        q[..., :, 0, None], q[..., :, 1, None], eff[..., :, None], eff[..., :, None] * frac
     )
     discs = frames[..., :-1, None, :, :] @ local
     out = np.concatenate([frames[..., :1, :, :], discs.reshape(*q.shape[:-2], -1, 4, 4)], axis=-3)
