@@ -1,0 +1,197 @@
+"""Path-following metrics (SPEC 7) and the free space around a path (entry hole + pipe).
+
+All values are SI; the keys of the metrics dict carry their unit (``body_deviation_max_m``).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from softsim.errors import InputError
+from softsim.paths import Path
+
+
+@dataclass(frozen=True)
+class Clearance:
+    """Free space of the narrow-environment experiment, in the insertion frame.
+
+    A thin wall through ``hole_center`` normal to ``hole_axis`` with a round hole of
+    ``hole_radius`` (the entry hole; SPEC 7.5 measures it in the wall plane), and in front of the
+    wall a pipe of ``pipe_radius`` around the path (SPEC 7.4). Behind the wall (the side the arm
+    comes from) the space is free. Defaults: the paper's 30 mm hole at E and the 25 mm pipe of
+    SPEC 8.8.
+    """
+
+    hole_center: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    hole_axis: tuple[float, float, float] = (0.0, 0.0, 1.0)
+    hole_radius: float = 0.015
+    pipe_radius: float = 0.025
+
+    def __post_init__(self) -> None:
+        c = _vec("Clearance.hole_center", self.hole_center)
+        a = _vec("Clearance.hole_axis", self.hole_axis)
+        na = float(np.linalg.norm(a))
+        if na == 0.0:
+            raise InputError("Clearance.hole_axis: expected a non-zero direction, got (0, 0, 0)")
+        object.__setattr__(self, "hole_center", tuple(float(v) for v in c))
+        object.__setattr__(self, "hole_axis", tuple(float(v) / na for v in a))
+        for name in ("hole_radius", "pipe_radius"):
+            v = getattr(self, name)
+            try:
+                fv = float(v)
+            except (TypeError, ValueError):
+                raise InputError(
+                    f"Clearance.{name}: expected a number in metres, got {v!r}"
+                ) from None
+            if not math.isfinite(fv) or fv <= 0.0:
+                raise InputError(f"Clearance.{name}: expected a finite value > 0 m, got {v!r}")
+            object.__setattr__(self, name, fv)
+
+    def check_arm(self, outer_radius: float) -> None:
+        """Refuse free space the arm cannot fit into at all (radius not above r_out)."""
+        for name in ("hole_radius", "pipe_radius"):
+            v = getattr(self, name)
+            if v <= outer_radius:
+                raise InputError(
+                    f"Clearance.{name}: {v * 1e3:.4g} mm leaves no room for an arm of outer "
+                    f"radius {outer_radius * 1e3:.4g} mm; expected a radius above it"
+                )
+
+
+def _vec(name: str, value: object) -> np.ndarray:
+    try:
+        v = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"{name}: expected three numbers, got {value!r}") from None
+    if v.shape != (3,) or not np.all(np.isfinite(v)):
+        raise InputError(f"{name}: expected three finite numbers, got {value!r}")
+    return v
+
+
+def entry_crossings(polyline: np.ndarray, clearance: Clearance) -> np.ndarray:
+    """Radial offsets (m) from the hole centre where a body polyline crosses the wall plane.
+
+    ``polyline`` is ``(..., p, 3)`` (ordered base to tip). The crossing point between two samples
+    on opposite sides is linearly interpolated (SPEC 7.5). Returns the largest offset per
+    polyline, ``(...)``; NaN where the polyline does not reach the plane.
+    """
+    x = np.asarray(polyline, dtype=float)
+    c = np.asarray(clearance.hole_center)
+    a = np.asarray(clearance.hole_axis)
+    rel = x - c
+    h = rel @ a
+    h0, h1 = h[..., :-1], h[..., 1:]
+    cross = (h0 <= 0.0) & (h1 >= 0.0) & ((h0 < 0.0) | (h1 > 0.0))
+    cross |= (h0 >= 0.0) & (h1 <= 0.0) & ((h0 > 0.0) | (h1 < 0.0))
+    denom = np.where(cross, h1 - h0, 1.0)
+    lam = np.where(cross, -h0 / denom, 0.0)
+    pt = rel[..., :-1, :] + lam[..., None] * (rel[..., 1:, :] - rel[..., :-1, :])
+    radial = pt - (pt @ a)[..., None] * a
+    rho = np.linalg.norm(radial, axis=-1)
+    rho = np.where(cross, rho, -np.inf)
+    out = rho.max(axis=-1)
+    # a tip that ends exactly in the plane (the start state) counts as a crossing there
+    tip_on = np.abs(h[..., -1]) <= 1e-12
+    tip_rho = np.linalg.norm(rel[..., -1, :] - (h[..., -1])[..., None] * a, axis=-1)
+    out = np.where(tip_on, np.maximum(out, tip_rho), out)
+    return np.where(np.isfinite(out), out, np.nan)
+
+
+def body_polyline(points: np.ndarray) -> np.ndarray:
+    """Flatten ``(..., n, m, 3)`` body samples to one ordered polyline ``(..., n m, 3)``."""
+    p = np.asarray(points, dtype=float)
+    return p.reshape(*p.shape[:-3], p.shape[-3] * p.shape[-2], 3)
+
+
+def front_mask(points: np.ndarray, clearance: Clearance) -> np.ndarray:
+    """True for points in front of the wall (inside the environment, where the pipe is)."""
+    c = np.asarray(clearance.hole_center)
+    a = np.asarray(clearance.hole_axis)
+    return (np.asarray(points) - c) @ a > 0.0
+
+
+def path_following_metrics(
+    path: Path,
+    depth: np.ndarray,
+    tip: np.ndarray,
+    reference: np.ndarray,
+    junctions: np.ndarray,
+    points: np.ndarray,
+    tangents: np.ndarray,
+    outer_radius: float,
+    clearance: Clearance,
+    steps: Sequence[int] | None = None,
+) -> dict[str, float | int | bool]:
+    """SPEC 7 metrics of a path-following run.
+
+    Args:
+        path: the path (extended straight at both ends for the deviation measures).
+        depth: ``(K+1,)`` insertion per step.
+        tip, reference: ``(K+1, 3)`` tip and reference point per step (all steps are used).
+        junctions: ``(K+1, n-1, 3)`` segment junction points.
+        points, tangents: ``(S, n, m, 3)`` body samples of the evaluated steps ``steps``.
+        outer_radius: arm outer radius r_out (m).
+        clearance: entry hole and pipe.
+        steps: indices of the evaluated steps (default: all).
+    Returns:
+        dict with unit-suffixed keys.
+    """
+    depth = np.asarray(depth, float)
+    steps_arr = np.arange(len(depth)) if steps is None else np.asarray(steps, int)
+    tip_err = np.linalg.norm(np.asarray(tip) - np.asarray(reference), axis=1)
+    out: dict[str, float | int | bool] = {
+        "steps": len(depth) - 1,
+        "final_depth_m": float(depth[-1]) if len(depth) else math.nan,
+        "tip_error_max_m": float(tip_err.max()) if tip_err.size else math.nan,
+        "tip_error_rms_m": float(np.sqrt(np.mean(tip_err**2))) if tip_err.size else math.nan,
+    }
+    jn = np.asarray(junctions, float)
+    if jn.size:
+        jd = path.distance(jn.reshape(-1, 3)).reshape(jn.shape[:-1])
+        out["junction_error_max_m"] = float(jd.max())
+    else:
+        out["junction_error_max_m"] = 0.0
+    pts = np.asarray(points, float)
+    tans = np.asarray(tangents, float)
+    s_flat, d_flat = path.closest(pts.reshape(-1, 3))
+    dev = d_flat.reshape(pts.shape[:-1])
+    per_step = dev.reshape(len(pts), -1).max(axis=1)
+    imax = int(np.argmax(per_step))
+    out["body_deviation_max_m"] = float(per_step[imax])
+    out["body_deviation_rms_m"] = float(np.sqrt(np.mean(dev**2)))
+    out["body_deviation_max_step"] = int(steps_arr[imax])
+    out["body_deviation_max_depth_m"] = float(depth[steps_arr[imax]])
+    pt = path.tangents(s_flat)
+    bt = tans.reshape(-1, 3)
+    gamma = np.arctan2(np.linalg.norm(np.cross(bt, pt), axis=1), np.einsum("ij,ij->i", bt, pt))
+    out["tangent_deviation_max_rad"] = float(gamma.max())
+    out["tangent_deviation_rms_rad"] = float(np.sqrt(np.mean(gamma**2)))
+    rho = entry_crossings(body_polyline(pts), clearance)
+    if np.all(np.isnan(rho)):
+        rho_max, rho_step = 0.0, int(steps_arr[0])
+    else:
+        i = int(np.nanargmax(rho))
+        rho_max, rho_step = float(rho[i]), int(steps_arr[i])
+    out["entry_offset_max_m"] = rho_max
+    out["entry_offset_max_depth_m"] = float(depth[rho_step])
+    out["hole_clearance_min_m"] = clearance.hole_radius - outer_radius - rho_max
+    flat = pts.reshape(-1, 3)
+    front = front_mask(flat, clearance)
+    if np.any(front):
+        dpipe = path.distance(flat[front], extended=False)
+        pc = clearance.pipe_radius - outer_radius - dpipe
+        j = int(np.argmin(pc))
+        step_of = np.repeat(steps_arr, pts.shape[1] * pts.shape[2])[front]
+        out["pipe_clearance_min_m"] = float(pc[j])
+        out["pipe_clearance_min_depth_m"] = float(depth[step_of[j]])
+    else:
+        out["pipe_clearance_min_m"] = clearance.pipe_radius - outer_radius
+        out["pipe_clearance_min_depth_m"] = float(depth[0])
+    out["collision_free"] = bool(
+        out["hole_clearance_min_m"] > 0.0 and out["pipe_clearance_min_m"] > 0.0
+    )
+    return out
