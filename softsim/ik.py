@@ -74,12 +74,22 @@ class UnreachableError(SoftsimError, ValueError):
 
 
 class _AttemptError(Exception):
-    """Internal: one posture/solver attempt failed (reason as in UnreachableError)."""
+    """Internal: one posture/solver attempt failed (reason as in UnreachableError).
 
-    def __init__(self, message: str, reason: str, details: dict[str, Any] | None = None):
+    ``fit`` keeps a solution that exists but breaks theta_max: it warm-starts the next posture.
+    """
+
+    def __init__(
+        self,
+        message: str,
+        reason: str,
+        details: dict[str, Any] | None = None,
+        fit: _Fit | None = None,
+    ):
         super().__init__(message)
         self.reason = reason
         self.details = details or {}
+        self.fit = fit
 
 
 # --------------------------------------------------------------------------- input validation
@@ -758,7 +768,7 @@ def _fit_planar(p: np.ndarray, design: ArmDesign, post: Posture, warm: _Fit | No
         x0 = _planar_guess(
             math.atan2(rho, p[2]), np.asarray(lengths), post.extra, post.branch
         ).tolist()
-    x, h, norm, iters = _newton_single(x0, rho, float(p[2]), list(lengths), post.extra)
+    x, h, norm, iters = _newton_single(x0, rho, float(p[2]), list(lengths), post.extra, 25)
     if not norm <= 1e-12:
         return None
     bb = Backbone("P", (x[0], x[1], *post.extra), b0, 0.0, x[2])
@@ -869,14 +879,25 @@ def _check_theta(fit: _Fit, design: ArmDesign, label: str) -> None:
                 "theta_rad": float(theta[worst]),
                 "excess_rad": float(over[worst]),
             },
+            fit,
         )
 
 
-def _attempt(p: np.ndarray, design: ArmDesign, post: Posture, warm: _Fit | None = None) -> _Fit:
+def _attempt(
+    p: np.ndarray,
+    design: ArmDesign,
+    post: Posture,
+    warm: _Fit | None = None,
+    nested: bool = True,
+) -> _Fit:
     """One posture: fast planar Newton where it applies, else (or if it fails) the nested path."""
     fit = None
-    if post.mode_set == "P" and post.b1 == 0.0 and post.roots == "first":
+    if _fast_applies(post):
         fit = _fit_planar(p, design, post, warm)
+        if fit is None and not nested:
+            raise _AttemptError(
+                f"planar Newton found no backbone with posture {post.label()}", "no_backbone"
+            )
     if fit is None:
         try:
             fit = _fit_nested(p, design, post, warm)
@@ -1077,31 +1098,53 @@ def _build(p: np.ndarray, design: ArmDesign, fit: _Fit, post: Posture, label: st
 # --------------------------------------------------------------------------- public solve
 
 
-def _candidates(post: Posture, opts: _Options) -> list[tuple[str, Posture]]:
-    """Primary posture, then (unless fixed by the caller) branches, a3, b1 and the CB set."""
-    out = [("primary", post)]
+def _candidates(post: Posture, opts: _Options) -> list[tuple[str, Posture, str, bool]]:
+    """The postures tried in order: (label, posture, continuation group, nested allowed).
+
+    Primary first (fast Newton only, when it applies and fallbacks are on); then, for knobs the
+    caller did not set, a widening a3 scan in each direction (each step warm-started from the
+    previous one's solution: a continuation that reaches the base-heavy curvature far sideways
+    targets need), the primary posture by the nested SPEC algorithm (with its 25-length scan),
+    the other set-P initial guesses, a4, the spatial twist b1, and the CB set. Planar set-P
+    alternatives use only the fast Newton (the nested path costs fifty times more and, on 1,000
+    random targets, never rescued a posture the fast path had failed).
+    """
+    fast = _fast_applies(post)
+    out = [("primary", post, "primary", not (fast and opts.fallback))]
     if not opts.fallback:
         return out
     ex = opts.explicit
+    rest = post.extra[1:]
+    if post.mode_set == "P" and "a3" not in ex:
+        for sg in (1.0, -1.0):
+            for v in (0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0):
+                a3 = sg * v
+                cand = replace_posture(post, extra=(a3, *rest))
+                out.append((f"posture:a3={a3:g}", cand, f"a3{sg:+g}", False))
+    if fast:
+        out.append(("nested", post, "primary", True))
     if post.mode_set == "P" and "branch" not in ex:
         out += [
-            (f"branch={k}", replace_posture(post, branch=k)) for k in (1, 2) if k != post.branch
+            (f"branch={k}", replace_posture(post, branch=k), f"branch{k}", False)
+            for k in (1, 2)
+            if k != post.branch
         ]
     if post.mode_set == "P" and "a3" not in ex:
-        rest = post.extra[1:]
-        for v in (0.5, -0.5, 1.0, -1.0, 1.5, -1.5):
-            out.append((f"posture:a3={v:g}", replace_posture(post, extra=(v, *rest))))
+        if "branch" not in ex:
+            for a3 in (-3.0, 3.0):
+                cand = replace_posture(post, extra=(a3, *rest), branch=2)
+                out.append((f"posture:a3={a3:g},branch=2", cand, f"b2a3{a3:g}", False))
+    if post.mode_set == "P" and "a4" not in ex and "a3" not in ex:
+        for a4 in (-2.0, 2.0):
+            cand = replace_posture(post, extra=(post.extra[0] if post.extra else 0.0, a4))
+            out.append((f"posture:a4={a4:g}", cand, f"a4{a4:g}", False))
     if "b1" not in ex:
         for v in (0.5, -0.5, 1.0, -1.0):
-            out.append((f"posture:b1={v:g}", replace_posture(post, b1=v)))
+            out.append((f"posture:b1={v:g}", replace_posture(post, b1=v), f"b1{v:g}", True))
     if "mode_set" not in ex and post.mode_set == "P":
         for sg in (1, -1):
-            out.append(
-                (
-                    f"mode_set:CB{'+' if sg > 0 else '-'}",
-                    Posture("CB", post.b1, (), sg, 0, post.roots),
-                )
-            )
+            label = f"mode_set:CB{'+' if sg > 0 else '-'}"
+            out.append((label, Posture("CB", post.b1, (), sg, 0, post.roots), label, True))
     return out
 
 
@@ -1152,11 +1195,22 @@ def _solve_core(
     if straight is not None:
         return straight
     failures: list[tuple[str, _AttemptError]] = []
-    for label, cand in _candidates(post, opts):
+    last: dict[str, _Fit] = {}
+    if warm is not None:
+        last["primary"] = warm
+    for label, cand, group, nested in _candidates(post, opts):
+        if label == "nested" and failures[0][1].reason == "theta_max":
+            continue  # the nested path would find the same over-bent solution
         try:
-            fit = _attempt(p, design, cand, warm if label == "primary" else None)
-            if label == "primary" and fit.method.startswith("nested") and _fast_applies(cand):
-                label = "nested"
+            fit = _attempt(p, design, cand, last.get(group), nested)
+        except _AttemptError as exc:
+            failures.append((label, exc))
+            if exc.fit is not None:
+                last[group] = exc.fit
+            continue
+        if label == "primary" and fit.method.startswith("nested") and _fast_applies(cand):
+            label = "nested"
+        try:
             return _build(p, design, fit, cand, label)
         except _AttemptError as exc:
             failures.append((label, exc))
