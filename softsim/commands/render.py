@@ -1,0 +1,116 @@
+"""``softsim render TRAJECTORY.npz -o FILE.mp4``: replay a saved run into a video (and stills)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from softsim.errors import InputError
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``render`` sub-command."""
+    p = subparsers.add_parser(
+        "render",
+        help="render a saved trajectory.npz to an mp4 video (and PNG stills)",
+        description="Replay a saved run off screen (MUJOCO_GL=egl unless set) into an H.264 mp4 "
+        "with the reference path, targets, planned body (ghost), tip trace and a text line.",
+    )
+    p.add_argument("trajectory", help="trajectory.npz written by `softsim run`")
+    p.add_argument("-o", "--output", help="video file to write (default: renders/<scenario>.mp4)")
+    p.add_argument(
+        "--camera",
+        default="overview",
+        help="camera name (default overview; the scene's cameras, or 'track' that follows the tip)",
+    )
+    p.add_argument(
+        "--layout",
+        default="single",
+        choices=("single", "side-by-side"),
+        help="one view, or an external view beside the end camera (default single)",
+    )
+    p.add_argument("--width", type=int, default=640, help="frame width in pixels (even)")
+    p.add_argument("--height", type=int, default=480, help="frame height in pixels (even)")
+    p.add_argument("--fps", type=float, default=30.0, help="video frames per second")
+    p.add_argument(
+        "--speed", type=float, default=1.0, help="simulated seconds per video second (default 1)"
+    )
+    p.add_argument(
+        "--quality",
+        default="fast",
+        choices=("fast", "good"),
+        help="fast: no multisampling or shadows (CPU default); good: both",
+    )
+    p.add_argument("--no-overlays", action="store_true", help="draw the scene only")
+    p.add_argument(
+        "--stills",
+        default="",
+        help="comma-separated instants for PNG stills beside the video: first, last, "
+        "closest (closest approach to the hole rim) or times in s",
+    )
+    p.add_argument("--no-video", action="store_true", help="write only the stills")
+    p.add_argument(
+        "--model", help="MJCF file of the scene (default: rebuilt from the trajectory's scenario)"
+    )
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Handler: load, render, print where the files went."""
+    from softsim.render import RenderOptions, Replay, rebuild_model, render_stills, render_video
+    from softsim.render.video import OutputError
+    from softsim.trajectory import Trajectory
+
+    traj = Trajectory.load(args.trajectory)
+    if args.model:
+        import mujoco
+
+        try:
+            model = mujoco.MjModel.from_xml_path(args.model)
+        except ValueError as exc:
+            raise InputError(f"--model {args.model}: cannot load ({exc})") from None
+    else:
+        model = rebuild_model(traj)
+    replay = Replay(traj, model)
+    options = RenderOptions(
+        width=args.width,
+        height=args.height,
+        fps=args.fps,
+        camera=args.camera,
+        layout=args.layout,
+        quality=args.quality,
+        speed=args.speed,
+        overlays=() if args.no_overlays else RenderOptions().overlays,
+    )
+    output = Path(args.output) if args.output else Path("renders") / f"{replay.name}.mp4"
+    if output.suffix.lower() != ".mp4":
+        raise OutputError(f"--output {output}: expected a file name ending in .mp4")
+    stills = [s for s in (x.strip() for x in args.stills.split(",")) if s]
+    for s in stills:
+        replay.resolve_time(s)
+    renderer = options.renderer(model)
+    try:
+        if not args.no_video:
+            total = len(replay.frame_times(options.fps, options.speed))
+            show = sys.stderr.isatty()
+
+            def progress(done: int, n: int) -> None:
+                if show and (done == n or done % 10 == 0):
+                    print(f"\rrendering frame {done}/{n}", end="", file=sys.stderr, flush=True)
+
+            result = render_video(replay, output, options, renderer=renderer, progress=progress)
+            if show:
+                print(file=sys.stderr)
+            print(
+                f"wrote {result.path} ({total} frames, {result.width}x{result.height}, "
+                f"{options.fps:g} frames/s, rendered at {result.frames_per_second:.1f} frames/s)"
+            )
+        if stills:
+            for path in render_stills(
+                replay, stills, output.parent, options, stem=output.stem, renderer=renderer
+            ):
+                print(f"wrote {path}")
+    finally:
+        renderer.close()
+    return 0
