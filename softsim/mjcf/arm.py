@@ -1,0 +1,626 @@
+"""MjSpec builder of the tendon-driven vertebra-chain arm.
+
+Geometry (exactly what :func:`softsim.kinematics.vertebra_frames` and
+:func:`softsim.kinematics.chord_tendon_dl` describe). Arc length u runs along the backbone from the
+base disc (u = 0). Segment i (1-based) of length L_i carries N = ``vertebrae_per_segment`` discs at
+u = U_{i-1} + v h_i (v = 1..N, h_i = L_i / N, U_i the cumulative length); the segment's base disc is
+the previous segment's last disc, the arm's base disc is the ``base`` body. Between neighbouring
+discs there are m = ``links_per_vertebra`` rigid links of length Delta_i = h_i / m, each a body
+whose origin is its centre (a disc centre or, for m > 1, an intermediate ``link`` body). Joints sit
+midway between body centres, at u = U_{i-1} + (j - 1/2) Delta_i (j = 1..N m), so the first and last
+links of the chain are half-links. Every joint is two bending hinges about the child body's local x
+and y axes and (``torsion=True``) one twist hinge about its z axis, applied in that order
+(intrinsic x-y-z), with the beam-theory stiffness EI / Delta_i (bending) and GJ / Delta_i (twist).
+
+Names (all predictable from the design):
+
+* bodies: ``arm_mount`` (fixed), ``base`` (on the ``insertion`` slide), discs ``disc_s{i}_{v}``
+  (i = 1..n, v = 1..N), intermediate links ``link_s{i}_{j}`` (joint index j not a multiple of m).
+* joints: ``insertion`` (slide along the mount's +z, qpos = insertion depth d in m), and for the
+  joint j (1..N m) of segment i: ``s{i}_j{j}_x``, ``s{i}_j{j}_y`` and ``s{i}_j{j}_z`` (twist).
+  The joint belongs to the body after it (disc ``disc_s{i}_{j/m}`` when m divides j).
+* sites: ``base`` (base disc centre), ``tip`` (last disc centre), tendon holes
+  ``{body}_t{i}_{j}`` on every disc a tendon (i, j) passes (at ``pitch_radius`` and angle
+  ``tendon_angles[i-1][j]`` in the disc plane).
+* tendons ``tendon_s{i}_{j}`` (j = 0..k-1) from the base disc through every disc to the last disc of
+  segment i; one actuator of the same name per tendon; sensors ``tendon_s{i}_{j}_length``
+  (tendonpos, m) and ``tendon_s{i}_{j}_force`` (actuatorfrc, N).
+* camera ``tip``: on the last disc, looking along the tip's +z (the end camera); image up = tip -y.
+
+Actuator sign convention, both modes: the actuator force (``data.actuator_force``, the ``_force``
+sensor) is the force along the tendon's length, **negative when pulling**; the tension is its
+negative, in [0, max_tension].
+
+* ``actuator="length"``: a length servo, ``ctrl`` = commanded absolute tendon length (m); force
+  ``kp (ctrl - l) - kv dl/dt`` clamped to [-max_tension, 0] (pull-only: a tendon commanded longer
+  than it is goes slack). ``kp`` defaults to 1e6 N/m (0.1 mm servo error per 100 N, close to the
+  SPEC's inextensible tendons) and ``kv = damping_time * kp``.
+* ``actuator="tension"``: tension control, ``ctrl`` = tension T in N in [0, max_tension]; the
+  actuator is a motor with gain -1 (force = -T).
+
+Damping is stiffness-proportional (Rayleigh): every joint and the tendon servos get damping
+``damping_time`` times their stiffness. Each mode then has damping ratio omega * damping_time / 2,
+so the slow bending modes ring briefly and the stiff local modes are overdamped; under
+``implicitfast`` (damping implicit, stiffness explicit) a Rayleigh system is stable for any step
+below 2 * damping_time.
+
+The spec records its options (custom numeric and text ``softsim_arm``, model name suffix
+``_notorsion``), so switching torsion off is never silent; :func:`arm_metadata` reads them back
+from a spec or compiled model.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from softsim.design import ArmDesign
+from softsim.errors import InputError
+from softsim.mjcf._common import (
+    ARM_CONAFFINITY,
+    ARM_CONTYPE,
+    SITE_GROUP,
+    ensure_classes,
+    set_numeric,
+    set_options,
+    set_text,
+)
+
+ACTUATOR_MODES = ("length", "tension")
+DEFAULT_TENDON_KP = 1.0e6
+"""Length-servo gain (N/m): 0.1 mm steady error per 100 N of tension."""
+DEFAULT_DAMPING_TIME = 0.05
+"""Stiffness-proportional damping time (s): damping = damping_time * stiffness."""
+SERVO_DAMPING_STEPS = 1.0
+"""Default length-servo damping time in timesteps: kv = servo_damping_time * kp with
+servo_damping_time = timestep. Any value >= timestep / 2 keeps the explicit servo stiffness stable
+under ``implicitfast``; larger values saturate the force clamp (no implicit damping left) at lower
+tendon speeds (0.2 mm / servo_damping_time at 200 N and the default kp)."""
+DEFAULT_ARMATURE = 0.0
+"""Joint armature (kg m^2); Rayleigh damping already keeps the chain stable (see the benchmark)."""
+DEFAULT_BASE_MASS = 0.05
+"""Mass of the insertion carriage carrying the base disc (kg)."""
+INSERTION_KP = 2000.0
+"""Insertion slide servo gain (N/m), critically damped."""
+INSERTION_FORCE = 200.0
+"""Largest insertion force (N)."""
+TIP_CAMERA_FOVY = 90.0
+"""Vertical field of view of the tip camera (deg, MuJoCo's unit for fovy)."""
+
+_META_NAME = "softsim_arm"
+_META_FIELDS = (
+    "torsion",
+    "vertebrae_per_segment",
+    "links_per_vertebra",
+    "n_segments",
+    "tendons_per_segment",
+    "tendon_kp",
+    "damping_time",
+    "servo_damping_time",
+    "armature",
+    "actuator_tension",
+)
+
+
+@dataclass(frozen=True)
+class ArmMetadata:
+    """Options an arm model was built with (recorded in the model, see :func:`arm_metadata`)."""
+
+    actuator: str
+    torsion: bool
+    vertebrae_per_segment: int
+    links_per_vertebra: int
+    n_segments: int
+    tendons_per_segment: int
+    tendon_kp: float
+    damping_time: float
+    servo_damping_time: float
+    armature: float
+
+    @property
+    def tendon_names(self) -> list[str]:
+        """Tendon (and actuator) names, segment by segment, ``(n * k)``."""
+        return tendon_names(self.n_segments, self.tendons_per_segment)
+
+    @property
+    def disc_names(self) -> list[str]:
+        """Disc body names, proximal first, ``(n * N)``; the base disc is body ``base``."""
+        return disc_names(self.n_segments, self.vertebrae_per_segment)
+
+    @property
+    def joint_names(self) -> list[str]:
+        """Arm joint names (not the slide) in the order of the chain, 2 or 3 per joint."""
+        return joint_names(
+            self.n_segments, self.vertebrae_per_segment, self.links_per_vertebra, self.torsion
+        )
+
+
+def tendon_names(n_segments: int, tendons_per_segment: int) -> list[str]:
+    """``tendon_s{i}_{j}``, i = 1..n, j = 0..k-1."""
+    return [
+        f"tendon_s{i}_{j}" for i in range(1, n_segments + 1) for j in range(tendons_per_segment)
+    ]
+
+
+def disc_names(n_segments: int, vertebrae_per_segment: int) -> list[str]:
+    """``disc_s{i}_{v}``, i = 1..n, v = 1..N."""
+    return [
+        f"disc_s{i}_{v}"
+        for i in range(1, n_segments + 1)
+        for v in range(1, vertebrae_per_segment + 1)
+    ]
+
+
+def joint_names(
+    n_segments: int, vertebrae_per_segment: int, links_per_vertebra: int, torsion: bool
+) -> list[str]:
+    """Arm hinge names in chain order: ``s{i}_j{j}_x``, ``_y`` (and ``_z`` with torsion)."""
+    axes = ("x", "y", "z") if torsion else ("x", "y")
+    per = vertebrae_per_segment * links_per_vertebra
+    return [
+        f"s{i}_j{j}_{a}" for i in range(1, n_segments + 1) for j in range(1, per + 1) for a in axes
+    ]
+
+
+def _check_mode(actuator: str) -> str:
+    if not isinstance(actuator, str) or actuator not in ACTUATOR_MODES:
+        raise InputError(f"actuator: expected one of {ACTUATOR_MODES}, got {actuator!r}")
+    return actuator
+
+
+def _nonneg(name: str, value: float, positive: bool = False) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise InputError(f"{name}: expected a number, got {value!r}") from None
+    if not math.isfinite(v) or v < 0.0 or (positive and v == 0.0):
+        cond = "> 0" if positive else ">= 0"
+        raise InputError(f"{name}: expected a finite value {cond}, got {value!r}")
+    return v
+
+
+def _rod_inertia(mu: float, a: float, b: float, r2: float) -> tuple[float, float, float, float]:
+    """Mass, centre z, transverse and axial inertia (about its own centre) of rod piece [a, b]."""
+    length = b - a
+    m = mu * length
+    return m, 0.5 * (a + b), m * (3.0 * r2 + length * length) / 12.0, 0.5 * m * r2
+
+
+def _body_inertial(
+    body: mujoco.MjsBody,
+    design: ArmDesign,
+    a: float,
+    b: float,
+    disc: bool,
+    extra_mass: float = 0.0,
+) -> None:
+    """Explicit mass and inertia: rod piece [a, b] (local z) plus a disc at the origin."""
+    bb = design.backbone
+    r2 = bb.radius**2 + bb.inner_radius**2
+    parts: list[tuple[float, float, float, float]] = []
+    if b > a:
+        parts.append(_rod_inertia(bb.mass_per_length, a, b, r2))
+    if disc:
+        md = design.disc_mass + extra_mass
+        ro, t = design.outer_radius, design.disc_thickness
+        parts.append((md, 0.0, md * (3.0 * ro * ro + t * t) / 12.0, 0.5 * md * ro * ro))
+    mass = sum(p[0] for p in parts)
+    com = sum(p[0] * p[1] for p in parts) / mass
+    trans = sum(p[2] + p[0] * (p[1] - com) ** 2 for p in parts)
+    axial = sum(p[3] for p in parts)
+    body.explicitinertial = True
+    body.mass = mass
+    body.ipos = [0.0, 0.0, com]
+    body.iquat = [1.0, 0.0, 0.0, 0.0]
+    body.inertia = [trans, trans, axial]
+
+
+def straight_tendon_lengths(design: ArmDesign) -> np.ndarray:
+    """Tendon lengths of the straight arm, ``(n, k)`` in m: each runs parallel to the backbone."""
+    cum = np.cumsum(design.lengths)
+    return np.repeat(cum[:, None], design.tendons_per_segment, axis=1)
+
+
+def tendon_ctrl_range(design: ArmDesign) -> np.ndarray:
+    """Length-servo ctrl range ``(n, k, 2)``: straight length -/+ 1.1 r theta_max per segment."""
+    l0 = straight_tendon_lengths(design)
+    travel = 1.1 * design.pitch_radius * design.theta_max * np.arange(1, design.n_segments + 1)
+    return np.stack([l0 - travel[:, None], l0 + travel[:, None]], axis=-1)
+
+
+def build_arm(
+    spec: mujoco.MjSpec,
+    parent: mujoco.MjsBody,
+    design: ArmDesign,
+    *,
+    pos: Sequence[float] = (0.0, 0.0, 0.0),
+    quat: Sequence[float] = (1.0, 0.0, 0.0, 0.0),
+    actuator: str = "length",
+    torsion: bool = True,
+    tendon_kp: float = DEFAULT_TENDON_KP,
+    damping_time: float = DEFAULT_DAMPING_TIME,
+    servo_damping_time: float | None = None,
+    armature: float = DEFAULT_ARMATURE,
+    base_mass: float = DEFAULT_BASE_MASS,
+) -> ArmMetadata:
+    """Add the arm (``arm_mount`` and everything below it) to ``parent`` of ``spec``.
+
+    ``pos``/``quat`` place ``arm_mount`` in the parent frame; the insertion slide moves the base
+    along the mount's +z. Returns the metadata that is also written into the spec.
+    """
+    actuator = _check_mode(actuator)
+    if not isinstance(torsion, bool):
+        raise InputError(f"torsion: expected True or False, got {torsion!r}")
+    tendon_kp = _nonneg("tendon_kp", tendon_kp, positive=True)
+    damping_time = _nonneg("damping_time", damping_time)
+    if servo_damping_time is None:
+        servo_damping_time = SERVO_DAMPING_STEPS * float(spec.option.timestep)
+    servo_damping_time = _nonneg("servo_damping_time", servo_damping_time)
+    armature = _nonneg("armature", armature)
+    base_mass = _nonneg("base_mass", base_mass)
+    if spec.body("arm_mount") is not None:
+        raise InputError("spec: already contains an arm (body 'arm_mount'); build one arm per spec")
+
+    visual, collision = ensure_classes(spec)
+    n, k = design.n_segments, design.tendons_per_segment
+    big_n, m = design.vertebrae_per_segment, design.links_per_vertebra
+    lengths = design.lengths
+    deltas = lengths / (big_n * m)
+    ei, gj = design.bending_stiffness, design.torsional_stiffness
+    r_out, r_pitch = design.outer_radius, design.pitch_radius
+    beta = design.angles
+    l_tot = design.total_length
+
+    disc_rgba = [0.85, 0.55, 0.2, 1.0]
+    rod_rgba = [0.6, 0.6, 0.65, 1.0]
+    sleeve_rgba = [0.3, 0.5, 0.9, 0.3]
+
+    mount = parent.add_body(name="arm_mount", pos=list(pos), quat=list(quat))
+    mount.add_geom(
+        visual,
+        name="arm_mount_visual",
+        type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+        size=[1.6 * r_out, 0.004],
+        pos=[0.0, 0.0, -0.01],
+        rgba=[0.3, 0.3, 0.3, 1.0],
+    )
+    base = mount.add_body(name="base")
+    base.add_joint(
+        name="insertion",
+        type=mujoco.mjtJoint.mjJNT_SLIDE,
+        axis=[0.0, 0.0, 1.0],
+        range=[0.0, l_tot],
+        limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+        damping=1.0,
+    )
+    _body_inertial(base, design, 0.0, 0.5 * deltas[0], disc=True, extra_mass=base_mass)
+    base.add_geom(
+        visual,
+        name="base_carriage_visual",
+        type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+        size=[1.3 * r_out, 0.005],
+        pos=[0.0, 0.0, -0.005 - 0.5 * design.disc_thickness],
+        rgba=[0.25, 0.25, 0.3, 1.0],
+    )
+    base.add_site(name="base", size=[0.002], rgba=[0.1, 0.8, 0.1, 1.0])
+
+    # (body, is_disc, segment, disc index v) for every body of the chain, base first.
+    def add_disc_geoms(body: mujoco.MjsBody, bname: str) -> None:
+        body.add_geom(
+            visual,
+            name=f"{bname}_visual",
+            type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+            size=[r_out, 0.5 * design.disc_thickness],
+            rgba=disc_rgba,
+        )
+
+    def add_link_geoms(body: mujoco.MjsBody, bname: str, a: float, b: float, tip: bool) -> None:
+        if b - a > 1e-12:
+            body.add_geom(
+                visual,
+                name=f"{bname}_rod",
+                type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+                size=[design.backbone.radius, 0.0, 0.0],
+                fromto=[0.0, 0.0, a, 0.0, 0.0, b],
+                rgba=rod_rgba,
+            )
+        if tip:
+            # The last sleeve ends flush with the tip disc: no rounded cap beyond the tip.
+            top = -r_out
+            if top - a > 1e-9:
+                geom = body.add_geom(
+                    collision,
+                    name=f"{bname}_sleeve",
+                    type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+                    size=[r_out, 0.0, 0.0],
+                    fromto=[0.0, 0.0, a, 0.0, 0.0, top],
+                )
+            else:
+                geom = body.add_geom(
+                    collision,
+                    name=f"{bname}_sleeve",
+                    type=mujoco.mjtGeom.mjGEOM_SPHERE,
+                    size=[r_out, 0.0, 0.0],
+                    pos=[0.0, 0.0, top],
+                )
+        else:
+            geom = body.add_geom(
+                collision,
+                name=f"{bname}_sleeve",
+                type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+                size=[r_out, 0.0, 0.0],
+                fromto=[0.0, 0.0, a, 0.0, 0.0, b],
+            )
+        geom.contype = ARM_CONTYPE
+        geom.conaffinity = ARM_CONAFFINITY
+        geom.rgba = sleeve_rgba
+        geom.friction = [0.3, 0.005, 0.0001]
+
+    def add_holes(body: mujoco.MjsBody, bname: str, first_segment: int) -> None:
+        for i in range(first_segment, n + 1):
+            for j in range(k):
+                b_ij = beta[i - 1, j]
+                body.add_site(
+                    name=f"{bname}_t{i}_{j}",
+                    pos=[r_pitch * math.cos(b_ij), r_pitch * math.sin(b_ij), 0.0],
+                    size=[0.0008],
+                    group=SITE_GROUP,
+                    rgba=[0.9, 0.9, 0.1, 1.0],
+                )
+
+    add_disc_geoms(base, "base")
+    add_link_geoms(base, "base", 0.0, 0.5 * deltas[0], tip=False)
+    add_holes(base, "base", 1)
+
+    axes = [("x", [1.0, 0.0, 0.0]), ("y", [0.0, 1.0, 0.0])]
+    if torsion:
+        axes.append(("z", [0.0, 0.0, 1.0]))
+    parent_body = base
+    per = big_n * m
+    for i in range(1, n + 1):
+        d_i = float(deltas[i - 1])
+        k_bend, k_twist = ei / d_i, gj / d_i
+        for j in range(1, per + 1):
+            is_disc = j % m == 0
+            v = j // m
+            last = i == n and j == per
+            name = f"disc_s{i}_{v}" if is_disc else f"link_s{i}_{j}"
+            body = parent_body.add_body(name=name, pos=[0.0, 0.0, d_i])
+            for axis_name, axis in axes:
+                stiff = k_twist if axis_name == "z" else k_bend
+                body.add_joint(
+                    name=f"s{i}_j{j}_{axis_name}",
+                    type=mujoco.mjtJoint.mjJNT_HINGE,
+                    axis=axis,
+                    pos=[0.0, 0.0, -0.5 * d_i],
+                    stiffness=stiff,
+                    damping=damping_time * stiff,
+                    armature=armature,
+                )
+            if last:
+                b_top = 0.0
+            elif j == per:
+                b_top = 0.5 * float(deltas[i])
+            else:
+                b_top = 0.5 * d_i
+            a_bot = -0.5 * d_i
+            _body_inertial(body, design, a_bot, b_top, disc=is_disc)
+            if is_disc:
+                add_disc_geoms(body, name)
+                add_holes(body, name, i)
+            add_link_geoms(body, name, a_bot, b_top, tip=last)
+            parent_body = body
+
+    tip_body = parent_body
+    tip_body.add_site(name="tip", size=[0.002], rgba=[0.9, 0.1, 0.1, 1.0])
+    tip_body.add_camera(
+        name="tip",
+        pos=[0.0, 0.0, 0.5 * design.disc_thickness + 1e-4],
+        quat=[0.0, 1.0, 0.0, 0.0],
+        fovy=TIP_CAMERA_FOVY,
+    )
+
+    # Insertion servo.
+    ins = spec.add_actuator(name="insertion", target="insertion", trntype=mujoco.mjtTrn.mjTRN_JOINT)
+    ins.set_to_position(kp=INSERTION_KP, dampratio=1.0)
+    ins.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
+    ins.ctrlrange = [0.0, l_tot]
+    ins.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
+    ins.forcerange = [-INSERTION_FORCE, INSERTION_FORCE]
+
+    t_max = design.max_tension
+    ranges = tendon_ctrl_range(design)
+    tendon_rgba = [0.95, 0.95, 0.95, 1.0]
+    for i in range(1, n + 1):
+        path = ["base"] + [f"disc_s{s}_{v}" for s in range(1, i + 1) for v in range(1, big_n + 1)]
+        for j in range(k):
+            tname = f"tendon_s{i}_{j}"
+            tendon = spec.add_tendon(name=tname, width=0.0006, rgba=tendon_rgba)
+            for bname in path:
+                tendon.wrap_site(f"{bname}_t{i}_{j}")
+            act = spec.add_actuator(name=tname, target=tname, trntype=mujoco.mjtTrn.mjTRN_TENDON)
+            if actuator == "length":
+                act.set_to_position(kp=tendon_kp, kv=servo_damping_time * tendon_kp)
+                act.ctrlrange = list(ranges[i - 1, j])
+            else:
+                act.set_to_motor()
+                act.gainprm[0] = -1.0
+                act.ctrlrange = [0.0, t_max]
+            act.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
+            act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
+            act.forcerange = [-t_max, 0.0]
+            spec.add_sensor(
+                name=f"{tname}_length",
+                type=mujoco.mjtSensor.mjSENS_TENDONPOS,
+                objtype=mujoco.mjtObj.mjOBJ_TENDON,
+                objname=tname,
+            )
+            spec.add_sensor(
+                name=f"{tname}_force",
+                type=mujoco.mjtSensor.mjSENS_ACTUATORFRC,
+                objtype=mujoco.mjtObj.mjOBJ_ACTUATOR,
+                objname=tname,
+            )
+
+    meta = ArmMetadata(
+        actuator=actuator,
+        torsion=torsion,
+        vertebrae_per_segment=big_n,
+        links_per_vertebra=m,
+        n_segments=n,
+        tendons_per_segment=k,
+        tendon_kp=tendon_kp,
+        damping_time=damping_time,
+        servo_damping_time=servo_damping_time,
+        armature=armature,
+    )
+    _write_metadata(spec, meta)
+    return meta
+
+
+def _write_metadata(spec: mujoco.MjSpec, meta: ArmMetadata) -> None:
+    values = [
+        1.0 if meta.torsion else 0.0,
+        meta.vertebrae_per_segment,
+        meta.links_per_vertebra,
+        meta.n_segments,
+        meta.tendons_per_segment,
+        meta.tendon_kp,
+        meta.damping_time,
+        meta.servo_damping_time,
+        meta.armature,
+        1.0 if meta.actuator == "tension" else 0.0,
+    ]
+    set_numeric(spec, _META_NAME, values)
+    set_text(
+        spec,
+        _META_NAME,
+        f"fields={','.join(_META_FIELDS)}; actuator={meta.actuator}; "
+        f"torsion={'on' if meta.torsion else 'off'}",
+    )
+
+
+def arm_metadata(model: mujoco.MjModel | mujoco.MjSpec) -> ArmMetadata:
+    """Options recorded in an arm (or scene) spec or compiled model by :func:`build_arm`."""
+    if isinstance(model, mujoco.MjSpec):
+        num = model.numeric(_META_NAME)
+        if num is None:
+            raise InputError("model: no softsim arm metadata (custom numeric 'softsim_arm')")
+        data = list(num.data)
+    else:
+        try:
+            data = list(model.numeric(_META_NAME).data)
+        except KeyError:
+            raise InputError(
+                "model: no softsim arm metadata (custom numeric 'softsim_arm')"
+            ) from None
+    if len(data) != len(_META_FIELDS):
+        raise InputError(
+            f"model: softsim_arm metadata has {len(data)} values, expected {len(_META_FIELDS)}"
+        )
+    return ArmMetadata(
+        actuator="tension" if data[9] > 0.5 else "length",
+        torsion=bool(data[0] > 0.5),
+        vertebrae_per_segment=round(data[1]),
+        links_per_vertebra=round(data[2]),
+        n_segments=round(data[3]),
+        tendons_per_segment=round(data[4]),
+        tendon_kp=float(data[5]),
+        damping_time=float(data[6]),
+        servo_damping_time=float(data[7]),
+        armature=float(data[8]),
+    )
+
+
+def arm_spec(
+    design: ArmDesign | None = None,
+    *,
+    actuator: str = "length",
+    torsion: bool = True,
+    tendon_kp: float = DEFAULT_TENDON_KP,
+    damping_time: float = DEFAULT_DAMPING_TIME,
+    servo_damping_time: float | None = None,
+    armature: float = DEFAULT_ARMATURE,
+    base_mass: float = DEFAULT_BASE_MASS,
+    timestep: float | None = None,
+    integrator: str | None = None,
+    gravity: bool = True,
+) -> mujoco.MjSpec:
+    """A spec holding the arm alone: ``arm_mount`` at the origin, the arm along +z.
+
+    Args:
+        design: the arm (default :class:`ArmDesign`).
+        actuator: ``"length"`` (tendon length servos) or ``"tension"`` (tension motors).
+        torsion: include the twist hinges (GJ); off is faster and recorded in the model.
+        tendon_kp: length-servo gain (N/m), length mode only.
+        damping_time: stiffness-proportional damping time (s).
+        servo_damping_time: length-servo kv / kp (s); default one timestep.
+        armature: armature of every arm hinge (kg m^2).
+        base_mass: mass of the insertion carriage (kg).
+        timestep, integrator: physics options (defaults from the benchmark).
+        gravity: keep gravity (-z, 9.81 m/s^2) or switch it off.
+    Returns:
+        An uncompiled :class:`mujoco.MjSpec`; compile, edit or attach it.
+    """
+    design = ArmDesign() if design is None else design
+    if not isinstance(design, ArmDesign):
+        raise InputError(f"design: expected a softsim.design.ArmDesign, got {design!r}")
+    spec = mujoco.MjSpec()
+    spec.modelname = "softsim_arm" if torsion else "softsim_arm_notorsion"
+    spec.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
+    set_options(spec, timestep, integrator)
+    if not gravity:
+        spec.option.gravity = [0.0, 0.0, 0.0]
+    spec.stat.extent = max(1.0, design.total_length)
+    spec.stat.center = [0.0, 0.0, 0.5 * design.total_length]
+    build_arm(
+        spec,
+        spec.worldbody,
+        design,
+        actuator=actuator,
+        torsion=torsion,
+        tendon_kp=tendon_kp,
+        damping_time=damping_time,
+        servo_damping_time=servo_damping_time,
+        armature=armature,
+        base_mass=base_mass,
+    )
+    return spec
+
+
+def joint_qpos_for_config(
+    model: mujoco.MjModel, design: ArmDesign, config: np.ndarray, torsion: bool = True
+) -> dict[str, float]:
+    """Joint angles that put the chain in the discrete constant-curvature configuration.
+
+    Every joint of segment i turns by theta_i / (N m) in plane phi_i, twist-free (a rotation
+    ``Rz(phi) Ry(delta) Rz(-phi)``), the configuration :func:`softsim.kinematics.vertebra_frames`
+    assumes. That rotation is split into the intrinsic x-y-z hinge angles; without torsion the
+    z angle is dropped (the discs then twist slightly). Returns ``{joint name: angle}``.
+    """
+    from scipy.spatial.transform import Rotation
+
+    q = np.asarray(config, float)
+    n = design.n_segments
+    if q.shape != (n, 2):
+        raise InputError(f"config: expected shape ({n}, 2) (theta, phi per segment), got {q.shape}")
+    per = design.vertebrae_per_segment * design.links_per_vertebra
+    out: dict[str, float] = {}
+    for i in range(1, n + 1):
+        theta, phi = q[i - 1]
+        delta = theta / per
+        axis = np.array([-math.sin(phi), math.cos(phi), 0.0])
+        ax, ay, az = Rotation.from_rotvec(axis * delta).as_euler("XYZ")
+        for j in range(1, per + 1):
+            out[f"s{i}_j{j}_x"] = float(ax)
+            out[f"s{i}_j{j}_y"] = float(ay)
+            if torsion:
+                out[f"s{i}_j{j}_z"] = float(az)
+    for name in out:
+        if mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name) < 0:
+            raise InputError(f"model: has no joint {name!r}")
+    return out
