@@ -1,0 +1,477 @@
+"""Controllers: a :class:`softsim.plan.Plan` -> slide and tendon commands at a control rate.
+
+A controller is prepared once for a scene and a plan (everything that depends only on the plan is
+computed then, vectorised over the plan's samples) and is then asked, every control tick, for the
+insertion-slide command and the tendon actuator commands; the physics steps between ticks run in
+MuJoCo's C code. Three controllers:
+
+``open_loop``
+    the paper's method: tendon length changes from the continuous constant-curvature map
+    (:func:`softsim.kinematics.tendon_dl`); no model of the chain, the servos or gravity.
+``compensated``
+    the disc chain's own tendon map (:func:`softsim.kinematics.chord_tendon_dl`) plus a
+    feed-forward tension: the tendons' share of the moment that bends each segment (EI kappa) and
+    that holds it against gravity (the moment of the weight beyond each section, averaged over the
+    segment), distributed over the segment's pull-only tendons; a length servo of gain kp then gets
+    the command ``l - T/kp`` so that it settles at length l while pulling with T. The slide gets the
+    weight it carries along its axis as a feed-forward too.
+``closed_loop``
+    ``compensated`` plus feedback. Every tick it measures the simulated backbone (disc frames from
+    ``data.xpos``/``xmat``): the tip position and each segment's bending vector (the rotation
+    between the discs at its two ends). An integral correction ``z`` of the commanded bending
+    vectors is driven by the tip error through the damped pseudo-inverse of the kinematic tip
+    Jacobian (d tip / d w, 3 x 2n) and by the shape error in that Jacobian's null space (so the
+    shape tracks the plan wherever that does not move the tip), and an integral term on the slide
+    error corrects the insertion. At steady state the tip error is zero wherever the tip can be
+    moved and the remaining freedom of the arm is used to match the planned shape.
+
+With ``actuator = "tension"`` (tension motors instead of length servos) ``compensated`` commands the
+feed-forward tensions and ``closed_loop`` the tensions of the corrected bending vectors;
+``open_loop`` needs length servos.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from softsim import kinematics as kin
+from softsim.design import ArmDesign
+from softsim.errors import InputError
+from softsim.plan import Plan
+
+CONTROLLERS = ("open_loop", "compensated", "closed_loop")
+DEFAULT_CONTROLLER = "closed_loop"
+"""The controller that meets the scenario targets (see the notes' per-controller table)."""
+
+GRAVITY_SECTIONS = 9
+"""Sections per segment at which the gravity moment is evaluated and averaged."""
+JACOBIAN_DAMPING = 2e-3
+"""Damping of the tip-Jacobian pseudo-inverse (m): limits corrections near singular poses."""
+CORRECTION_LIMIT = 0.35
+"""Largest integral correction of one bending-vector component (rad), an anti-windup bound."""
+
+
+@dataclass(frozen=True)
+class Gains:
+    """Closed-loop gains: integral rates (1/s) and a pretension (N) for the feed-forward."""
+
+    tip_gain: float = 4.0
+    shape_gain: float = 2.0
+    slide_gain: float = 4.0
+    pretension: float = 1.0
+
+
+@dataclass
+class Measurement:
+    """What a closed-loop controller reads each tick (hole frame, SI)."""
+
+    tip: np.ndarray
+    bending: np.ndarray
+    insertion: float
+
+
+@dataclass(frozen=True)
+class Command:
+    """Actuator commands of one tick: slide position (m, None if locked) and tendon controls."""
+
+    slide: float | None
+    tendons: np.ndarray
+
+
+# ----------------------------------------------------------------------------------------------
+# feed-forward tension
+
+
+def tendon_directions(design: ArmDesign) -> np.ndarray:
+    """Unit vectors (cos beta, sin beta) of every tendon hole, ``(n, k, 2)``."""
+    a = design.angles
+    return np.stack([np.cos(a), np.sin(a)], axis=-1)
+
+
+def distribute_moment(moment: np.ndarray, design: ArmDesign, pretension: float = 0.0) -> np.ndarray:
+    """Pull-only tensions of each segment's tendons that make a given bending moment.
+
+    ``moment`` is ``(..., n, 2)``: the moment the tendons anchored at each segment must add, in
+    bending coordinates (a moment along (cos a, sin a) bends towards angle a). The two tendons whose
+    hole angles bracket the moment's direction share it (the least total tension of any pull-only
+    solution); a symmetric tendon set also gets ``pretension`` on every tendon (it adds no moment).
+
+    Returns:
+        ``(..., n, k)`` tensions (N), >= 0.
+    """
+    m = np.asarray(moment, float)
+    r = design.pitch_radius
+    beta = np.mod(design.angles, 2.0 * math.pi)
+    n, k = beta.shape
+    out = np.zeros((*m.shape[:-1], k))
+    psi = np.mod(np.arctan2(m[..., 1], m[..., 0]), 2.0 * math.pi)
+    mag = np.hypot(m[..., 0], m[..., 1])
+    for i in range(n):
+        order = np.argsort(beta[i])
+        b_sorted = beta[i, order]
+        nxt = np.roll(np.arange(k), -1)
+        gaps = np.mod(b_sorted[nxt] - b_sorted, 2.0 * math.pi)
+        rel = np.mod(psi[..., i, None] - b_sorted, 2.0 * math.pi)
+        inside = rel <= gaps + 1e-12
+        idx = np.argmax(inside, axis=-1)
+        a_idx = order[idx]
+        b_idx = order[nxt[idx]]
+        ba, bb = beta[i, a_idx], beta[i, b_idx]
+        gap = gaps[idx]
+        ok = gap < math.pi - 1e-9
+        s = np.sin(np.where(ok, gap, 1.0))
+        # m = r (Ta u_a + Tb u_b): solve the 2x2 system in closed form
+        ta = mag[..., i] * np.sin(bb - psi[..., i]) / (r * s)
+        tb = mag[..., i] * np.sin(psi[..., i] - ba) / (r * s)
+        # a gap wider than pi: the nearest tendon's projection (best pull-only approximation)
+        near_a = np.cos(psi[..., i] - ba) >= np.cos(psi[..., i] - bb)
+        proj = np.maximum(0.0, mag[..., i] * np.cos(psi[..., i] - np.where(near_a, ba, bb)) / r)
+        ta = np.where(ok, np.maximum(ta, 0.0), np.where(near_a, proj, 0.0))
+        tb = np.where(ok, np.maximum(tb, 0.0), np.where(near_a, 0.0, proj))
+        seg = np.zeros((*m.shape[:-2], k))
+        np.put_along_axis(seg, a_idx[..., None], ta[..., None], axis=-1)
+        np.put_along_axis(seg, b_idx[..., None], tb[..., None], axis=-1)
+        out[..., i, :] = seg
+    dirs = tendon_directions(design)
+    if pretension > 0.0 and np.all(np.linalg.norm(dirs.sum(axis=1), axis=-1) < 1e-9):
+        out = out + pretension
+    return out
+
+
+@dataclass(frozen=True)
+class MassModel:
+    """Point masses of the arm's bodies at their arc lengths along the backbone (kg, m)."""
+
+    mass: np.ndarray
+    arclength: np.ndarray
+
+    @classmethod
+    def from_design(cls, design: ArmDesign, per_segment: int = 20) -> MassModel:
+        """Uniform rod plus one disc per vertebra, from the design alone."""
+        s_list, m_list = [], []
+        edges = np.concatenate([[0.0], np.cumsum(design.lengths)])
+        mu = design.backbone.mass_per_length
+        for i, length in enumerate(design.lengths):
+            h = length / per_segment
+            s_list.append(edges[i] + (np.arange(per_segment) + 0.5) * h)
+            m_list.append(np.full(per_segment, mu * h))
+            nv = design.vertebrae_per_segment
+            s_list.append(edges[i] + np.arange(1, nv + 1) * length / nv)
+            m_list.append(np.full(nv, design.disc_mass))
+        return cls(np.concatenate(m_list), np.concatenate(s_list))
+
+
+def tendon_moment(
+    config: np.ndarray,
+    design: ArmDesign,
+    gravity_base: np.ndarray,
+    masses: MassModel,
+) -> np.ndarray:
+    """Moment each segment's tendons must carry in total, bending coordinates, ``(..., n, 2)``.
+
+    At a section at arc length s the backbone moment is EI kappa; the weight beyond it adds a moment
+    G(s) that the tendons need not supply, so their share is EI kappa - G(s). The tendons anchored
+    at or beyond a segment give a constant moment over it, so its best constant share is the mean
+    over ``GRAVITY_SECTIONS`` sections.
+
+    Args:
+        config: ``(..., n, 2)`` planned configurations (base frame).
+        gravity_base: gravity (m/s^2) in the arm base frame, ``(3,)``.
+    """
+    q = np.asarray(config, float)
+    lengths = design.lengths
+    n = design.n_segments
+    ei = design.bending_stiffness
+    kappa = kin.bending_vectors(q) / lengths[:, None]
+    elastic = ei * kappa
+    g = np.asarray(gravity_base, float)
+    if not np.any(g):
+        return elastic
+    frac = (np.arange(GRAVITY_SECTIONS) + 0.5) / GRAVITY_SECTIONS
+    edges = np.concatenate([[0.0], np.cumsum(lengths)])
+    sec_s = (edges[:-1, None] + lengths[:, None] * frac).reshape(-1)
+    frames = kin.chain_frames(q, lengths)
+    # section frames
+    seg_idx = np.repeat(np.arange(n), GRAVITY_SECTIONS)
+    u = lengths[seg_idx] * np.tile(frac, n)
+    local = kin.arc_transform(q[..., seg_idx, 0], q[..., seg_idx, 1], lengths[seg_idx], u)
+    sec = frames[..., seg_idx, :, :] @ local
+    # mass points
+    ms = np.clip(masses.arclength, 0.0, design.total_length)
+    m_idx = np.clip(np.searchsorted(edges, ms, side="right") - 1, 0, n - 1)
+    mloc = kin.arc_transform(q[..., m_idx, 0], q[..., m_idx, 1], lengths[m_idx], ms - edges[m_idx])
+    mpos = (frames[..., m_idx, :, :] @ mloc)[..., :3, 3]
+    weight = masses.mass[:, None] * g
+    beyond = (ms[None, :] > sec_s[:, None]).astype(float)
+    # M(s) = sum_b [p_b - p(s)] x w_b over bodies beyond s
+    lever = mpos[..., None, :, :] - sec[..., :, None, :3, 3]
+    torque = np.cross(lever, weight)
+    moment = np.einsum("...sbi,sb->...si", torque, beyond)
+    local_m = np.einsum("...sji,...sj->...si", sec[..., :3, :3], moment)
+    bend = np.stack([local_m[..., 1], -local_m[..., 0]], axis=-1)
+    mean_g = bend.reshape(*bend.shape[:-2], n, GRAVITY_SECTIONS, 2).mean(axis=-2)
+    return elastic - mean_g
+
+
+def feedforward_tension(
+    config: np.ndarray,
+    design: ArmDesign,
+    gravity_base: np.ndarray,
+    masses: MassModel,
+    pretension: float = 0.0,
+) -> np.ndarray:
+    """Pull-only tendon tensions ``(..., n, k)`` (N) that hold a configuration (statics)."""
+    total = tendon_moment(config, design, gravity_base, masses)
+    per = total.copy()
+    per[..., :-1, :] -= total[..., 1:, :]
+    return distribute_moment(per, design, pretension)
+
+
+def tip_jacobians(bending: np.ndarray, design: ArmDesign, h: float = 1e-6) -> np.ndarray:
+    """d tip / d w of the constant-curvature chain, ``(..., 3, 2n)``, central differences."""
+    w = np.asarray(bending, float)
+    n = design.n_segments
+    eye = np.eye(2 * n).reshape(2 * n, n, 2) * h
+    wp = w[..., None, :, :] + eye
+    wm = w[..., None, :, :] - eye
+    tp = kin.tip_position(kin.config_from_bending(wp), design.lengths)
+    tm = kin.tip_position(kin.config_from_bending(wm), design.lengths)
+    return np.swapaxes((tp - tm) / (2.0 * h), -1, -2)
+
+
+def damped_pinv(jac: np.ndarray, damping: float = JACOBIAN_DAMPING) -> np.ndarray:
+    """J^T (J J^T + lambda^2 I)^-1, batched."""
+    jj = jac @ np.swapaxes(jac, -1, -2) + damping**2 * np.eye(jac.shape[-2])
+    return np.swapaxes(np.linalg.solve(jj, jac), -1, -2)
+
+
+def tendon_matrix(design: ArmDesign) -> np.ndarray:
+    """The (linear) continuous map w -> tendon dl as a ``(n k, 2n)`` matrix (SPEC 3.2)."""
+    n, k = design.n_segments, design.tendons_per_segment
+    dirs = tendon_directions(design)
+    a = np.zeros((n, k, n, 2))
+    for i in range(n):
+        for s in range(i + 1):
+            a[i, :, s, :] = -design.pitch_radius * dirs[i]
+    return a.reshape(n * k, 2 * n)
+
+
+# ----------------------------------------------------------------------------------------------
+# controllers
+
+
+@dataclass(frozen=True)
+class SceneInfo:
+    """What a controller needs to know about the compiled scene (filled in by the runner)."""
+
+    design: ArmDesign
+    actuator: str
+    tendon_kp: float
+    rest_lengths: np.ndarray
+    ctrl_range: np.ndarray
+    gravity_base: np.ndarray
+    masses: MassModel
+    slide_kp: float
+    slide_locked: bool
+    slide_load: float
+
+
+class Controller:
+    """Base: interpolation of precomputed plan quantities and the command of one tick."""
+
+    name = "controller"
+    needs_measurement = False
+
+    def __init__(self, gains: Gains | None = None, rate: float = 100.0) -> None:
+        if not (math.isfinite(rate) and rate > 0.0):
+            raise InputError(f"control rate: expected a positive number of Hz, got {rate!r}")
+        self.gains = gains or Gains()
+        self.rate = float(rate)
+        self.scene: SceneInfo | None = None
+        self.plan: Plan | None = None
+
+    # -- preparation
+    def prepare(self, scene: SceneInfo, plan: Plan) -> None:
+        """Precompute everything that depends on the plan only (vectorised over its samples)."""
+        if scene.design != plan.design:
+            raise InputError("controller: the plan's arm design differs from the scene's")
+        self.scene = scene
+        self.plan = plan
+        self._t = plan.time
+        self._dl = self._tendon_dl(plan.config).reshape(plan.time.size, -1)
+        self._slide = plan.depth + self._slide_offset()
+
+    def _tendon_dl(self, config: np.ndarray) -> np.ndarray:
+        raise NotImplementedError
+
+    def _slide_offset(self) -> float:
+        return 0.0
+
+    def _interp(self, t: float) -> tuple[int, float]:
+        times = self._t
+        i = int(np.searchsorted(times, t, side="right")) - 1
+        if i < 0:
+            return 0, 0.0
+        if i >= times.size - 1:
+            return times.size - 1, 0.0
+        span = times[i + 1] - times[i]
+        return i, (t - times[i]) / span if span > 0.0 else 0.0
+
+    @staticmethod
+    def _lerp(arr: np.ndarray, i: int, a: float) -> np.ndarray:
+        if a == 0.0 or i + 1 >= arr.shape[0]:
+            return arr[i]
+        return arr[i] + a * (arr[i + 1] - arr[i])
+
+    def _to_ctrl(self, dl: np.ndarray) -> np.ndarray:
+        sc = self.scene
+        assert sc is not None
+        return np.clip(sc.rest_lengths + dl, sc.ctrl_range[:, 0], sc.ctrl_range[:, 1])
+
+    # -- one tick
+    def command(self, t: float, measurement: Measurement | None = None) -> Command:
+        """Commands at time t."""
+        i, a = self._interp(t)
+        slide = None if self.scene.slide_locked else float(self._lerp(self._slide, i, a))
+        return Command(slide, self._to_ctrl(self._lerp(self._dl, i, a)))
+
+
+class OpenLoop(Controller):
+    """Tendon lengths from the continuous CC map (SPEC 3.2), the paper's method."""
+
+    name = "open_loop"
+
+    def prepare(self, scene: SceneInfo, plan: Plan) -> None:
+        if scene.actuator != "length":
+            raise InputError(
+                'controller open_loop: needs tendon length servos (actuator = "length"), '
+                f"the scene has actuator = {scene.actuator!r}"
+            )
+        super().prepare(scene, plan)
+
+    def _tendon_dl(self, config: np.ndarray) -> np.ndarray:
+        return kin.tendon_dl(config, self.scene.design)
+
+
+class Compensated(Controller):
+    """Per-vertebra chord map plus feed-forward tension (bend and gravity) and slide load."""
+
+    name = "compensated"
+
+    def prepare(self, scene: SceneInfo, plan: Plan) -> None:
+        design = scene.design
+        self._tff = feedforward_tension(
+            plan.config, design, scene.gravity_base, scene.masses, self.gains.pretension
+        ).reshape(plan.time.size, -1)
+        self._moment = tendon_moment(plan.config, design, scene.gravity_base, scene.masses)
+        super().prepare(scene, plan)
+
+    def _tendon_dl(self, config: np.ndarray) -> np.ndarray:
+        dl = kin.chord_tendon_dl(config, self.scene.design).reshape(config.shape[0], -1)
+        return dl - self._tff / self.scene.tendon_kp
+
+    def _slide_offset(self) -> float:
+        sc = self.scene
+        return sc.slide_load / sc.slide_kp if sc.slide_kp > 0.0 else 0.0
+
+    def command(self, t: float, measurement: Measurement | None = None) -> Command:
+        if self.scene.actuator == "length":
+            return super().command(t, measurement)
+        i, a = self._interp(t)
+        slide = None if self.scene.slide_locked else float(self._lerp(self._slide, i, a))
+        return Command(slide, self._tension_ctrl(self._lerp(self._tff, i, a)))
+
+    def _tension_ctrl(self, tension: np.ndarray) -> np.ndarray:
+        return np.clip(tension, 0.0, self.scene.design.max_tension)
+
+
+class ClosedLoop(Compensated):
+    """Compensated commands corrected by integral feedback on the measured tip and shape."""
+
+    name = "closed_loop"
+    needs_measurement = True
+
+    def prepare(self, scene: SceneInfo, plan: Plan) -> None:
+        super().prepare(scene, plan)
+        design = scene.design
+        n = design.n_segments
+        jac = tip_jacobians(plan.bending, design)
+        pinv = damped_pinv(jac)
+        self._pinv = pinv
+        self._null = np.eye(2 * n) - pinv @ jac
+        self._a = tendon_matrix(design)
+        self._tip_ref = plan.tip_reference
+        self._w = plan.bending.reshape(plan.time.size, -1)
+        self.z = np.zeros(2 * n)
+        self.z_slide = 0.0
+        self._dt = 1.0 / self.rate
+
+    def command(self, t: float, measurement: Measurement | None = None) -> Command:
+        i, a = self._interp(t)
+        g = self.gains
+        sc = self.scene
+        if measurement is not None:
+            e_tip = self._lerp(self._tip_ref, i, a) - measurement.tip
+            e_w = self._lerp(self._w, i, a) - measurement.bending.reshape(-1)
+            pinv = self._pinv[i]
+            step = g.tip_gain * (pinv @ e_tip) + g.shape_gain * (self._null[i] @ e_w)
+            self.z = np.clip(self.z + self._dt * step, -CORRECTION_LIMIT, CORRECTION_LIMIT)
+            if not sc.slide_locked:
+                e_d = float(self._lerp(self.plan.depth, i, a)) - measurement.insertion
+                self.z_slide = float(
+                    np.clip(self.z_slide + self._dt * g.slide_gain * e_d, -0.02, 0.02)
+                )
+        slide = None
+        if not sc.slide_locked:
+            slide = float(self._lerp(self._slide, i, a)) + self.z_slide
+        if sc.actuator == "length":
+            dl = self._lerp(self._dl, i, a) + self._a @ self.z
+            return Command(slide, self._to_ctrl(dl))
+        moment = self._lerp(self._moment, i, a) + (
+            sc.design.bending_stiffness * self.z.reshape(-1, 2) / sc.design.lengths[:, None]
+        )
+        per = moment.copy()
+        per[:-1] -= moment[1:]
+        tension = distribute_moment(per, sc.design, g.pretension).reshape(-1)
+        return Command(slide, self._tension_ctrl(tension))
+
+
+def make(name: str, gains: Gains | None = None, rate: float = 100.0) -> Controller:
+    """A controller by name (``open_loop``, ``compensated``, ``closed_loop``)."""
+    table: dict[str, Any] = {
+        "open_loop": OpenLoop,
+        "compensated": Compensated,
+        "closed_loop": ClosedLoop,
+    }
+    if name not in table:
+        raise InputError(f"controller: expected one of {', '.join(CONTROLLERS)}, got {name!r}")
+    return table[name](gains, rate)
+
+
+# ----------------------------------------------------------------------------------------------
+# measurement
+
+
+def segment_bending(rotations: np.ndarray) -> np.ndarray:
+    """Bending vectors of segments from the rotations of their end discs.
+
+    ``rotations`` is ``(..., n + 1, 3, 3)``: the base disc and the last disc of every segment (any
+    common frame). The relative rotation of a segment, taken as a rotation vector, is
+    theta (-sin phi, cos phi, 0) for a twist-free arc; any twist component is ignored.
+    Returns ``(..., n, 2)``.
+    """
+    r = np.asarray(rotations, float)
+    rel = np.swapaxes(r[..., :-1, :, :], -1, -2) @ r[..., 1:, :, :]
+    cos_a = np.clip((np.trace(rel, axis1=-2, axis2=-1) - 1.0) * 0.5, -1.0, 1.0)
+    angle = np.arccos(cos_a)
+    vx = rel[..., 2, 1] - rel[..., 1, 2]
+    vy = rel[..., 0, 2] - rel[..., 2, 0]
+    s = np.sin(angle)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        f = np.where(s > 1e-9, angle / np.where(s > 1e-9, 2.0 * s, 1.0), 0.5)
+    # rotation vector (x, y) = f * (vx, vy); w = (rv_y, -rv_x)
+    return np.stack([f * vy, -f * vx], axis=-1)

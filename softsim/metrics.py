@@ -1,0 +1,270 @@
+"""How far the physics strayed from the plan: tip, shape, path, hole clearance, contacts, tendons.
+
+Every function reads a :class:`softsim.trajectory.Trajectory` (and nothing else) and returns SI
+values; :func:`report` gathers them into the flat dict written to ``report.json``, with the unit
+in each key (``tip_error_rms_mm``, ``nesf_normal_force_max_N``).
+
+Definitions (SPEC 7 where it has one):
+
+- tip error: ``|tip_position - tip_reference|`` at every recorded sample; RMS and max over the run;
+  *final* = the largest error at the checkpoints (the end of each settling hold, one per target),
+  or at the last sample when the plan has none.
+- shape error: at every sample the distance of each simulated backbone point (base, discs) from the
+  planned constant-curvature backbone at the same arc length; max over points and time, and RMS
+  over arc length (trapezoid weights) and time.
+- path deviation: distance of the simulated tip, and for traction plans of every backbone point, to
+  the reference path polyline (closest point as in SPEC 7.2).
+- hole clearance (SPEC 7.5 on the simulated body): where the simulated backbone crosses the entry
+  plane z = 0, its radial distance rho from the axis; clearance = r_hole - r_out - rho (<= 0 would
+  be a collision with the rim).
+- contacts: the recorded arm-environment contacts: count of contact records, max penetration, max
+  normal force, the arm bodies and environment geoms involved, the records on the hole rim.
+- tendons: peak tension (overall and per tendon), slack events (a tendon dropping from taut,
+  > ``TAUT_N``, to slack, < ``SLACK_N``), samples at the tension limit.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from softsim.trajectory import Trajectory
+
+TAUT_N = 1.0
+"""A tendon above this tension (N) counts as taut."""
+SLACK_N = 0.05
+"""A taut tendon falling below this tension (N) is a slack event."""
+MM = 1e3
+
+
+def point_polyline_distance(points: np.ndarray, polyline: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Distance of each point to a polyline and the arc length of its closest point (SPEC 7.2).
+
+    Nearest vertex (k-d tree), then exact projection onto the two chords beside it; the polyline
+    must be dense (SPEC: >= 4000 samples/m) for that to be the true closest point.
+
+    Returns:
+        ``distance, s`` with the shape of ``points[..., 0]`` (m).
+    """
+    pts = np.asarray(points, float)
+    line = np.asarray(polyline, float)
+    flat = pts.reshape(-1, 3)
+    if line.shape[0] == 1:
+        d = np.linalg.norm(flat - line[0], axis=1)
+        return d.reshape(pts.shape[:-1]), np.zeros(pts.shape[:-1])
+    seg = np.diff(line, axis=0)
+    seg_len = np.linalg.norm(seg, axis=1)
+    s_vertex = np.concatenate([[0.0], np.cumsum(seg_len)])
+    _, idx = cKDTree(line).query(flat)
+    best_d = np.full(flat.shape[0], np.inf)
+    best_s = np.zeros(flat.shape[0])
+    for offset in (-1, 0):
+        j = np.clip(idx + offset, 0, seg.shape[0] - 1)
+        a = line[j]
+        v = seg[j]
+        vv = np.maximum(np.einsum("ij,ij->i", v, v), 1e-300)
+        t = np.clip(np.einsum("ij,ij->i", flat - a, v) / vv, 0.0, 1.0)
+        d = np.linalg.norm(flat - (a + t[:, None] * v), axis=1)
+        better = d < best_d
+        best_d = np.where(better, d, best_d)
+        best_s = np.where(better, s_vertex[j] + t * seg_len[j], best_s)
+    return best_d.reshape(pts.shape[:-1]), best_s.reshape(pts.shape[:-1])
+
+
+def _sample_at(traj: Trajectory, t: float) -> int:
+    """Index of the last sample at or before time t (the first sample if none)."""
+    i = int(np.searchsorted(traj.time, t + 1e-9, side="right")) - 1
+    return max(0, min(i, traj.n_samples - 1))
+
+
+def tip_errors(traj: Trajectory) -> dict[str, Any]:
+    """RMS, max and final tip error (m) and the error at each checkpoint."""
+    if traj.n_samples == 0:
+        return {"rms": None, "max": None, "final": None, "at_targets": []}
+    e = traj.tip_error
+    reached = [t for t in traj.checkpoint_time if t <= traj.time[-1] + 1e-9]
+    at = [float(e[_sample_at(traj, t)]) for t in reached]
+    final = max(at) if at else float(e[-1])
+    return {
+        "rms": float(np.sqrt(np.mean(e**2))),
+        "max": float(np.max(e)),
+        "final": final,
+        "at_targets": at,
+        "last": float(e[-1]),
+    }
+
+
+def arclength_weights(s: np.ndarray) -> np.ndarray:
+    """Trapezoid weights over arc length that sum to 1 (equal weights for a single point)."""
+    s = np.asarray(s, float)
+    if s.size < 2 or s[-1] <= s[0]:
+        return np.full(s.size, 1.0 / max(s.size, 1))
+    w = np.zeros_like(s)
+    ds = np.diff(s)
+    w[:-1] += 0.5 * ds
+    w[1:] += 0.5 * ds
+    return w / w.sum()
+
+
+def shape_errors(traj: Trajectory) -> dict[str, Any]:
+    """Max and arc-length RMS of the simulated backbone against the planned one (m)."""
+    if traj.n_samples == 0 or traj.backbone.shape[1] == 0:
+        return {"max": None, "rms": None, "max_time": None, "max_arclength": None}
+    d = np.linalg.norm(traj.backbone - traj.backbone_planned, axis=-1)
+    w = arclength_weights(traj.backbone_arclength)
+    per_sample_ms = d**2 @ w
+    k = np.unravel_index(int(np.argmax(d)), d.shape)
+    return {
+        "max": float(d[k]),
+        "rms": float(np.sqrt(np.mean(per_sample_ms))),
+        "max_time": float(traj.time[k[0]]),
+        "max_arclength": float(traj.backbone_arclength[k[1]]),
+        "per_sample_max": d.max(axis=1),
+        "per_sample_rms": np.sqrt(per_sample_ms),
+    }
+
+
+def path_deviation(traj: Trajectory) -> dict[str, Any]:
+    """Deviation of the tip (and, for traction plans, the body) from the reference path (m)."""
+    out: dict[str, Any] = {"tip_max": None, "tip_rms": None, "body_max": None, "body_rms": None}
+    if traj.n_samples == 0 or traj.path_points.shape[0] == 0:
+        return out
+    dt, _ = point_polyline_distance(traj.tip_position, traj.path_points)
+    out["tip_max"] = float(dt.max())
+    out["tip_rms"] = float(np.sqrt(np.mean(dt**2)))
+    if traj.meta.get("plan_kind") == "traction":
+        db, _ = point_polyline_distance(traj.backbone, traj.path_points)
+        w = arclength_weights(traj.backbone_arclength)
+        k = np.unravel_index(int(np.argmax(db)), db.shape)
+        out["body_max"] = float(db[k])
+        out["body_rms"] = float(np.sqrt(np.mean(db**2 @ w)))
+        out["body_max_time"] = float(traj.time[k[0]])
+        if traj.insertion.shape[0] == traj.n_samples:
+            out["body_max_depth"] = float(traj.insertion[k[0]])
+    return out
+
+
+def entry_offsets(backbone: np.ndarray) -> np.ndarray:
+    """Largest radial distance from the axis where each backbone crosses the plane z = 0 (m).
+
+    ``backbone`` is ``(S, P, 3)`` in the hole frame; samples whose backbone does not cross the
+    plane give NaN.
+    """
+    b = np.asarray(backbone, float)
+    z = b[..., 2]
+    a, c = z[:, :-1], z[:, 1:]
+    cross = ((a <= 0.0) & (c > 0.0)) | ((a > 0.0) & (c <= 0.0))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        t = np.where(cross, a / np.where(cross, a - c, 1.0), 0.0)
+    p = b[:, :-1, :2] + t[..., None] * (b[:, 1:, :2] - b[:, :-1, :2])
+    rho = np.where(cross, np.linalg.norm(p, axis=-1), -np.inf)
+    worst = rho.max(axis=1)
+    return np.where(np.isfinite(worst), worst, np.nan)
+
+
+def hole_clearance(traj: Trajectory) -> dict[str, Any]:
+    """Minimum entry-hole clearance over the run (m), SPEC 7.5 on the simulated backbone."""
+    r_hole = traj.meta.get("hole_radius")
+    r_out = traj.meta.get("outer_radius")
+    out: dict[str, Any] = {"min": None, "time": None, "max_offset": None}
+    if r_hole is None or r_out is None or traj.n_samples == 0:
+        return out
+    rho = entry_offsets(traj.backbone)
+    if not np.any(np.isfinite(rho)):
+        return out
+    k = int(np.nanargmax(rho))
+    out["max_offset"] = float(rho[k])
+    out["min"] = float(r_hole - r_out - rho[k])
+    out["time"] = float(traj.time[k])
+    return out
+
+
+def contacts(traj: Trajectory) -> dict[str, Any]:
+    """Arm-environment contacts: count, max penetration (m), max normal force (N), who touched."""
+    n = int(traj.contact_time.shape[0])
+    rim = set(traj.meta.get("rim_geoms", []))
+    on_rim = [g in rim for g in traj.contact_geom2]
+    return {
+        "count": n,
+        "penetration_max": float(traj.contact_penetration.max()) if n else 0.0,
+        "normal_force_max": float(traj.contact_normal_force.max()) if n else 0.0,
+        "bodies": sorted(set(traj.contact_body1.tolist())),
+        "geoms": sorted(set(traj.contact_geom2.tolist())),
+        "rim_count": int(np.sum(on_rim)),
+        "first_time": float(traj.contact_time.min()) if n else None,
+    }
+
+
+def tendon_stats(traj: Trajectory, max_tension: float | None = None) -> dict[str, Any]:
+    """Peak tensions (N), slack events and samples at the tension limit."""
+    t = traj.tendon_tension
+    if t.size == 0:
+        return {"max": None, "max_per_tendon": [], "slack_events": 0, "saturated_samples": 0}
+    slack_events = 0
+    for col in t.T:
+        taut = False
+        for v in col:
+            if not taut and v > TAUT_N:
+                taut = True
+            elif taut and v < SLACK_N:
+                taut = False
+                slack_events += 1
+    limit = max_tension if max_tension is not None else traj.meta.get("max_tension")
+    saturated = int(np.sum(np.any(t >= 0.99 * limit, axis=1))) if limit else 0
+    return {
+        "max": float(t.max()),
+        "max_per_tendon": [float(v) for v in t.max(axis=0)],
+        "slack_events": slack_events,
+        "saturated_samples": saturated,
+    }
+
+
+def _mm(value: float | None) -> float | None:
+    return None if value is None else round(float(value) * MM, 4)
+
+
+def report(traj: Trajectory) -> dict[str, Any]:
+    """The flat metrics dict of ``report.json`` (units in the keys)."""
+    meta = traj.meta
+    tip = tip_errors(traj)
+    shape = shape_errors(traj)
+    dev = path_deviation(traj)
+    hole = hole_clearance(traj)
+    con = contacts(traj)
+    ten = tendon_stats(traj)
+    sim_time = float(meta.get("sim_time_s", traj.time[-1] if traj.n_samples else 0.0))
+    wall = meta.get("wall_time_s")
+    return {
+        "scenario": meta.get("scenario_name"),
+        "status": traj.status,
+        "controller": meta.get("controller"),
+        "stop_time_s": meta.get("stop_time"),
+        "tip_error_final_mm": _mm(tip["final"]),
+        "tip_error_rms_mm": _mm(tip["rms"]),
+        "tip_error_max_mm": _mm(tip["max"]),
+        "tip_error_at_targets_mm": [_mm(v) for v in tip["at_targets"]],
+        "shape_error_max_mm": _mm(shape["max"]),
+        "shape_error_rms_mm": _mm(shape["rms"]),
+        "path_deviation_tip_max_mm": _mm(dev["tip_max"]),
+        "path_deviation_tip_rms_mm": _mm(dev["tip_rms"]),
+        "path_deviation_body_max_mm": _mm(dev["body_max"]),
+        "path_deviation_body_rms_mm": _mm(dev["body_rms"]),
+        "hole_clearance_min_mm": _mm(hole["min"]),
+        "hole_clearance_min_time_s": hole["time"],
+        "nesf_contacts": con["count"],
+        "nesf_penetration_max_mm": _mm(con["penetration_max"]),
+        "nesf_normal_force_max_N": round(con["normal_force_max"], 4),
+        "nesf_contact_bodies": con["bodies"],
+        "nesf_contact_geoms": con["geoms"],
+        "hole_rim_contacts": con["rim_count"],
+        "tendon_tension_max_N": None if ten["max"] is None else round(ten["max"], 3),
+        "tendon_tension_max_per_tendon_N": [round(v, 3) for v in ten["max_per_tendon"]],
+        "tendon_slack_events": ten["slack_events"],
+        "tendon_saturated_samples": ten["saturated_samples"],
+        "sim_time_s": round(sim_time, 6),
+        "wall_time_s": None if wall is None else round(float(wall), 4),
+        "realtime_factor": (None if not wall or wall <= 0 else round(sim_time / float(wall), 3)),
+        "plan_time_s": None if meta.get("plan_time_s") is None else round(meta["plan_time_s"], 5),
+    }

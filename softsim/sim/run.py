@@ -1,0 +1,570 @@
+"""Run a :class:`softsim.plan.Plan` on the MuJoCo scene with a controller -> :class:`Trajectory`.
+
+:func:`run` steps the physics in MuJoCo's C code between control ticks (``mj_step`` with
+``nstep``), asks the controller for commands at each tick, records at a chosen rate, and stops when
+the simulation becomes unstable (a MuJoCo warning such as a bad ``qacc``, or a NaN), saying when and
+why. Same scene, plan and controller give the same numbers (single thread, fixed step).
+
+:func:`build_scene` makes the :class:`Scene` of a :class:`softsim.scenario.Scenario`: the MJCF
+scene of ``softsim.mjcf.scene_spec`` with the scenario's gravity, the slide removed for free-space
+plans (the arm base then sits at insertion depth 0), compiled, with the names resolved once.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time as _time
+from dataclasses import dataclass, field
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from softsim import metrics
+from softsim.control import (
+    Controller,
+    Gains,
+    MassModel,
+    Measurement,
+    SceneInfo,
+    make,
+    segment_bending,
+)
+from softsim.design import ArmDesign
+from softsim.errors import InputError, SoftsimError
+from softsim.plan import Plan, backbone_points
+from softsim.trajectory import Trajectory
+
+INSTABILITY_WARNINGS = (
+    mujoco.mjtWarning.mjWARN_BADQACC,
+    mujoco.mjtWarning.mjWARN_BADQPOS,
+    mujoco.mjtWarning.mjWARN_BADQVEL,
+    mujoco.mjtWarning.mjWARN_BADCTRL,
+    mujoco.mjtWarning.mjWARN_CONTACTFULL,
+    mujoco.mjtWarning.mjWARN_CNSTRFULL,
+)
+RIM_RADIUS_MARGIN = 0.02
+"""Environment geoms centred within r_hole + this (m) of the axis and near the entry plane are the
+hole rim (the ring of boxes that forms the hole)."""
+RIM_PLANE_MARGIN = 0.03
+"""... and within this distance (m) of the entry plane."""
+
+
+class SceneError(SoftsimError):
+    """The compiled model does not have what a run needs (names, frames); the message says what."""
+
+
+def _pose(model: mujoco.MjModel, data: mujoco.MjData, site: int) -> np.ndarray:
+    t = np.eye(4)
+    t[:3, :3] = data.site_xmat[site].reshape(3, 3)
+    t[:3, 3] = data.site_xpos[site]
+    return t
+
+
+def _descendants(model: mujoco.MjModel, root: int) -> np.ndarray:
+    inside = np.zeros(model.nbody, dtype=bool)
+    inside[root] = True
+    for b in range(root + 1, model.nbody):
+        inside[b] = inside[model.body_parentid[b]]
+    return inside
+
+
+def _name(model: mujoco.MjModel, obj: mujoco.mjtObj, i: int) -> str:
+    return mujoco.mj_id2name(model, obj, i) or f"#{i}"
+
+
+@dataclass
+class Scene:
+    """A compiled model with the arm's names resolved and the hole frame known.
+
+    Build it with :func:`build_scene` (from a scenario) or :meth:`from_model`.
+    """
+
+    model: mujoco.MjModel
+    design: ArmDesign
+    environment: Any | None = None
+    name: str = "scene"
+    world_from_hole: np.ndarray = field(default_factory=lambda: np.eye(4))
+    slide_locked: bool = False
+    hole_radius: float | None = None
+
+    @classmethod
+    def from_model(
+        cls,
+        model: mujoco.MjModel,
+        design: ArmDesign,
+        environment: Any | None = None,
+        name: str = "scene",
+    ) -> Scene:
+        """Resolve names and frames of a compiled softsim model (arm, optional NESF)."""
+        scene = cls(model=model, design=design, environment=environment, name=name)
+        scene._resolve()
+        return scene
+
+    def _id(self, obj: mujoco.mjtObj, name: str) -> int:
+        i = mujoco.mj_name2id(self.model, obj, name)
+        if i < 0:
+            kind = str(obj).split("_")[-1].lower()
+            raise SceneError(f"model: has no {kind} named {name!r} (is it a softsim arm model?)")
+        return i
+
+    def _resolve(self) -> None:
+        m, d = self.model, self.design
+        obj = mujoco.mjtObj
+        n, big_n, k = d.n_segments, d.vertebrae_per_segment, d.tendons_per_segment
+        self.base_body = self._id(obj.mjOBJ_BODY, "base")
+        self.disc_bodies = np.array(
+            [
+                self._id(obj.mjOBJ_BODY, f"disc_s{i}_{v}")
+                for i in range(1, n + 1)
+                for v in range(1, big_n + 1)
+            ]
+        )
+        self.backbone_bodies = np.concatenate([[self.base_body], self.disc_bodies])
+        self.segment_end_bodies = self.backbone_bodies[np.arange(0, n * big_n + 1, big_n)]
+        self.tip_site = self._id(obj.mjOBJ_SITE, "tip")
+        self.base_site = self._id(obj.mjOBJ_SITE, "base")
+        names = [f"tendon_s{i}_{j}" for i in range(1, n + 1) for j in range(k)]
+        self.tendon_names = names
+        self.tendons = np.array([self._id(obj.mjOBJ_TENDON, t) for t in names])
+        self.tendon_actuators = np.array([self._id(obj.mjOBJ_ACTUATOR, t) for t in names])
+        self.slide_joint = mujoco.mj_name2id(m, obj.mjOBJ_JOINT, "insertion")
+        self.slide_actuator = mujoco.mj_name2id(m, obj.mjOBJ_ACTUATOR, "insertion")
+        self.slide_locked = self.slide_joint < 0
+        if not self.slide_locked and self.slide_actuator < 0:
+            raise SceneError("model: has an insertion slide but no actuator named 'insertion'")
+        self.slide_qpos = int(m.jnt_qposadr[self.slide_joint]) if not self.slide_locked else -1
+
+        data = mujoco.MjData(m)
+        mujoco.mj_forward(m, data)
+        if not self.slide_locked and abs(data.qpos[self.slide_qpos]) > 1e-12:
+            raise SceneError("model: qpos0 of the insertion slide is not 0 (expected d = 0)")
+        base = _pose(m, data, self.base_site)
+        shift = np.eye(4)
+        shift[2, 3] = d.total_length
+        self.world_from_hole = base @ shift
+        self.hole_from_world = np.linalg.inv(self.world_from_hole)
+        tip0 = self.to_hole(data.site_xpos[self.tip_site])
+        if np.linalg.norm(tip0) > 1e-6:
+            raise SceneError(
+                f"model: the straight arm's tip is {np.linalg.norm(tip0) * 1e3:.3f} mm from "
+                "L_tot along the base z axis; the model does not match the design"
+            )
+        hole_site = mujoco.mj_name2id(m, obj.mjOBJ_SITE, "hole")
+        if hole_site >= 0:
+            hole = self.hole_from_world @ _pose(m, data, hole_site)
+            if np.linalg.norm(hole[:3, 3]) > 1e-4 or hole[2, 2] < 1.0 - 1e-9:
+                raise SceneError(
+                    f"model: site 'hole' is at {np.round(hole[:3, 3] * 1e3, 3).tolist()} mm and "
+                    f"its z axis at {np.degrees(np.arccos(np.clip(hole[2, 2], -1, 1))):.3f} deg "
+                    "from where the straight arm's tip is at insertion depth 0 (SPEC 6.1)"
+                )
+            if hole[0, 0] < 1.0 - 1e-9:
+                raise SceneError(
+                    "model: site 'hole' is rolled about the insertion axis relative to the arm "
+                    "base; paths (in the hole frame) and configurations (in the base frame) would "
+                    "disagree"
+                )
+        # backbone arc lengths (nominal, straight pose)
+        z_axis = self.world_from_hole[:3, 2]
+        origin = data.site_xpos[self.base_site]
+        self.backbone_arclength = (data.xpos[self.backbone_bodies] - origin) @ z_axis
+        self.rest_lengths = data.ten_length[self.tendons].copy()
+        # masses beyond the base, at their arc lengths
+        arm = _descendants(m, self.base_body)
+        bodies = np.nonzero(arm)[0]
+        bodies = bodies[bodies != self.base_body]
+        s_com = (data.xipos[bodies] - origin) @ z_axis
+        self.masses = MassModel(m.body_mass[bodies].copy(), s_com)
+        mount = mujoco.mj_name2id(m, obj.mjOBJ_BODY, "arm_mount")
+        carried = _descendants(m, self.base_body)
+        self.carried_mass = float(m.body_mass[carried].sum())
+        arm_all = _descendants(m, mount if mount >= 0 else self.base_body)
+        geom_body = m.geom_bodyid
+        self.arm_geom = arm_all[geom_body]
+        floor = np.array(
+            [
+                m.geom_type[g] == mujoco.mjtGeom.mjGEOM_PLANE
+                or "floor" in _name(m, obj.mjOBJ_GEOM, g)
+                for g in range(m.ngeom)
+            ],
+            dtype=bool,
+        )
+        collides = (m.geom_contype != 0) | (m.geom_conaffinity != 0)
+        self.env_geom = ~self.arm_geom & ~floor & collides
+        self.floor_geom = floor
+        env = self.environment
+        self.hole_radius = None
+        if env is not None:
+            for attr in ("hole_radius",):
+                if hasattr(env, attr):
+                    self.hole_radius = float(getattr(env, attr))
+            if self.hole_radius is None and hasattr(env, "hole_diameter"):
+                self.hole_radius = 0.5 * float(env.hole_diameter)
+        rim = np.zeros(m.ngeom, dtype=bool)
+        if self.hole_radius is not None:
+            gp = self.to_hole(data.geom_xpos)
+            rho = np.hypot(gp[:, 0], gp[:, 1])
+            rim = (
+                self.env_geom
+                & (np.abs(gp[:, 2]) < RIM_PLANE_MARGIN)
+                & (rho < self.hole_radius + RIM_RADIUS_MARGIN)
+            )
+        self.rim_geom = rim
+        self.geom_names = [_name(m, obj.mjOBJ_GEOM, g) for g in range(m.ngeom)]
+        self.body_names = [_name(m, obj.mjOBJ_BODY, b) for b in range(m.nbody)]
+
+    def to_hole(self, points: np.ndarray) -> np.ndarray:
+        """World points -> hole frame."""
+        h = self.hole_from_world
+        return np.asarray(points, float) @ h[:3, :3].T + h[:3, 3]
+
+    def info(self) -> SceneInfo:
+        """What a controller needs to know about this scene."""
+        m = self.model
+        acts = self.tendon_actuators
+        gain = m.actuator_gainprm[acts, 0]
+        actuator = "length" if np.all(m.actuator_biasprm[acts, 1] < 0.0) else "tension"
+        kp = float(np.mean(gain)) if actuator == "length" else 0.0
+        g_base = self.hole_from_world[:3, :3] @ m.opt.gravity
+        slide_kp = 0.0
+        load = 0.0
+        if not self.slide_locked:
+            slide_kp = float(m.actuator_gainprm[self.slide_actuator, 0])
+            load = -self.carried_mass * float(g_base[2])
+        return SceneInfo(
+            design=self.design,
+            actuator=actuator,
+            tendon_kp=kp,
+            rest_lengths=self.rest_lengths,
+            ctrl_range=m.actuator_ctrlrange[acts].copy(),
+            gravity_base=g_base,
+            masses=self.masses,
+            slide_kp=slide_kp,
+            slide_locked=self.slide_locked,
+            slide_load=load,
+        )
+
+
+def build_scene(scenario: Any) -> Scene:
+    """The compiled :class:`Scene` of a validated :class:`softsim.scenario.Scenario`."""
+    from softsim.mjcf import scene_spec
+
+    ph = scenario.physics
+    spec = scene_spec(
+        scenario.arm,
+        scenario.environment,
+        placement=ph["placement"],
+        timestep=ph["timestep"],
+        integrator=ph["integrator"],
+        actuator=ph["actuator"],
+    )
+    g = np.asarray(spec.option.gravity, float)
+    norm = float(np.linalg.norm(g))
+    direction = g / norm if norm > 0.0 else np.array([0.0, 0.0, -1.0])
+    spec.option.gravity = (direction * ph["gravity"]).tolist()
+    if scenario.free_space:
+        act = spec.actuator("insertion")
+        if act is not None:
+            spec.delete(act)
+        joint = spec.joint("insertion")
+        if joint is not None:
+            spec.delete(joint)
+        for key in list(spec.keys):
+            spec.delete(key)
+    try:
+        model = spec.compile()
+    except ValueError as exc:
+        raise SceneError(f"{scenario.source}: the scene does not compile: {exc}") from None
+    model.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_AUTORESET)
+    return Scene.from_model(model, scenario.arm, scenario.environment, name=scenario.name)
+
+
+class _Progress:
+    """A one-line progress printer on stderr (no dependency), updated at most twice a second."""
+
+    def __init__(self, label: str, total: float, enabled: bool) -> None:
+        self.label, self.total, self.enabled = label, total, enabled
+        self.start = _time.perf_counter()
+        self.last = -1.0
+
+    def update(self, t: float, force: bool = False) -> None:
+        if not self.enabled:
+            return
+        now = _time.perf_counter()
+        if not force and now - self.last < 0.5:
+            return
+        self.last = now
+        frac = min(1.0, t / self.total) if self.total > 0 else 1.0
+        bar = "#" * int(24 * frac)
+        wall = now - self.start
+        rtf = t / wall if wall > 0 else float("inf")
+        sys.stderr.write(
+            f"\r{self.label} [{bar:<24}] {100 * frac:5.1f}%  t = {t:6.2f}/{self.total:.2f} s  "
+            f"{rtf:5.1f}x real time"
+        )
+        sys.stderr.flush()
+
+    def close(self, t: float) -> None:
+        if self.enabled:
+            self.update(t, force=True)
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+
+
+def measure(scene: Scene, data: mujoco.MjData) -> Measurement:
+    """Tip (hole frame), per-segment bending vectors and insertion depth of the simulated arm."""
+    rot = data.xmat[scene.segment_end_bodies].reshape(-1, 3, 3)
+    bending = segment_bending(rot)
+    tip = scene.to_hole(data.site_xpos[scene.tip_site])
+    ins = 0.0 if scene.slide_locked else float(data.qpos[scene.slide_qpos])
+    return Measurement(tip=tip, bending=bending, insertion=ins)
+
+
+def _warning_counts(data: mujoco.MjData) -> list[int]:
+    return [int(data.warning[w].number) for w in INSTABILITY_WARNINGS]
+
+
+def run(
+    scene: Scene,
+    plan: Plan,
+    controller: Controller | str = "closed_loop",
+    *,
+    duration: float | None = None,
+    record_rate: float = 50.0,
+    control_rate: float = 100.0,
+    gains: Gains | None = None,
+    progress: bool = True,
+    scenario: Any | None = None,
+) -> Trajectory:
+    """Drive the scene along the plan with a controller and record what the physics did.
+
+    Args:
+        scene: the compiled scene (:func:`build_scene` or :meth:`Scene.from_model`).
+        plan: the plan; its arm design must be the scene's.
+        controller: a :class:`softsim.control.Controller` or its name.
+        duration: simulated time (s); default the plan's end (its last checkpoint).
+        record_rate: samples per second recorded (rounded to whole control ticks).
+        control_rate: control ticks per second when ``controller`` is a name.
+        gains: closed-loop gains when ``controller`` is a name.
+        progress: print a progress line on stderr.
+        scenario: the :class:`softsim.scenario.Scenario`, stored in the trajectory's metadata.
+    Returns:
+        The :class:`Trajectory`; ``meta["status"]`` is ``"completed"`` or why the run stopped.
+    """
+    if isinstance(controller, str):
+        controller = make(controller, gains, control_rate)
+    if plan.design != scene.design:
+        raise InputError("run: the plan's arm design differs from the scene's")
+    if plan.slide_locked != scene.slide_locked:
+        want = "locked" if plan.slide_locked else "free"
+        raise InputError(
+            f"run: the plan needs the insertion slide {want}, the scene has it "
+            f"{'locked' if scene.slide_locked else 'free'}"
+        )
+    if not (math.isfinite(record_rate) and record_rate > 0):
+        raise InputError(f"record_rate: expected a positive number of Hz, got {record_rate!r}")
+    m = scene.model
+    data = mujoco.MjData(m)
+    mujoco.mj_forward(m, data)
+    dt = float(m.opt.timestep)
+    steps_per_tick = max(1, round(1.0 / (controller.rate * dt)))
+    tick = steps_per_tick * dt
+    record_every = max(1, round(1.0 / (record_rate * tick)))
+    total = plan.end_time if duration is None else float(duration)
+    if not (math.isfinite(total) and total > 0):
+        raise InputError(f"duration: expected a positive number of seconds, got {duration!r}")
+    n_ticks = math.ceil(total / tick - 1e-9)
+    controller.prepare(scene.info(), plan)
+
+    rec: dict[str, list[Any]] = {
+        k: []
+        for k in (
+            "time",
+            "tip",
+            "qpos",
+            "qvel",
+            "backbone",
+            "bending",
+            "tlen",
+            "tten",
+            "tcmd",
+            "ins",
+        )
+    }
+    contacts: dict[str, list[Any]] = {
+        k: [] for k in ("time", "g1", "g2", "b1", "b2", "pen", "force", "pos")
+    }
+    floor_contacts = 0
+    arm_geom, env_geom, floor_geom = scene.arm_geom, scene.env_geom, scene.floor_geom
+    force6 = np.zeros(6)
+    acts, tendons = scene.tendon_actuators, scene.tendons
+    status, stop_time, stop_reason = "completed", None, None
+    warnings0 = _warning_counts(data)
+    label = f"softsim run {scene.name} ({controller.name})"
+    bar = _Progress(label, total, progress)
+
+    wall0 = _time.perf_counter()
+    for k in range(n_ticks + 1):
+        need = controller.needs_measurement or k % record_every == 0 or k == n_ticks
+        meas = measure(scene, data) if need else None
+        if k % record_every == 0 or k == n_ticks:
+            rec["time"].append(float(data.time))
+            rec["tip"].append(meas.tip)
+            rec["qpos"].append(data.qpos.copy())
+            rec["qvel"].append(data.qvel.copy())
+            rec["backbone"].append(scene.to_hole(data.xpos[scene.backbone_bodies]))
+            rec["bending"].append(meas.bending)
+            rec["tlen"].append(data.ten_length[tendons].copy())
+            rec["tten"].append(-data.actuator_force[acts])
+            rec["tcmd"].append(data.ctrl[acts].copy())
+            rec["ins"].append(meas.insertion)
+        if k == n_ticks:
+            break
+        cmd = controller.command(float(data.time), meas)
+        data.ctrl[acts] = cmd.tendons
+        if cmd.slide is not None:
+            data.ctrl[scene.slide_actuator] = cmd.slide
+        mujoco.mj_step(m, data, nstep=steps_per_tick)
+        warn = _warning_counts(data)
+        if warn != warnings0 or not np.isfinite(data.qacc).all():
+            bad = [
+                w for w, a, b in zip(INSTABILITY_WARNINGS, warn, warnings0, strict=True) if a > b
+            ]
+            cause = bad[0].name if bad else "NaN in the state"
+            stop_time = float(data.time)
+            stop_reason = cause
+            status = f"unstable: {cause} at t = {stop_time:.4f} s"
+            break
+        if data.ncon:
+            con = data.contact
+            g = con.geom[: data.ncon]
+            a_first = arm_geom[g[:, 0]]
+            other = np.where(a_first, g[:, 1], g[:, 0])
+            armg = np.where(a_first, g[:, 0], g[:, 1])
+            touching = arm_geom[g[:, 0]] ^ arm_geom[g[:, 1]]
+            floor_contacts += int(np.sum(touching & floor_geom[other]))
+            for c in np.nonzero(touching & env_geom[other])[0]:
+                mujoco.mj_contactForce(m, data, int(c), force6)
+                contacts["time"].append(float(data.time))
+                contacts["g1"].append(scene.geom_names[armg[c]])
+                contacts["g2"].append(scene.geom_names[other[c]])
+                contacts["b1"].append(scene.body_names[m.geom_bodyid[armg[c]]])
+                contacts["b2"].append(scene.body_names[m.geom_bodyid[other[c]]])
+                contacts["pen"].append(max(0.0, -float(con.dist[c])))
+                contacts["force"].append(abs(float(force6[0])))
+                contacts["pos"].append(scene.to_hole(con.pos[c]))
+        bar.update(float(data.time))
+    wall = _time.perf_counter() - wall0
+    bar.close(float(data.time))
+    if status != "completed":
+        rec_len = len(rec["time"])
+        if rec_len == 0 or rec["time"][-1] < stop_time:
+            meas = measure(scene, data)
+            rec["time"].append(float(data.time))
+            rec["tip"].append(np.nan_to_num(meas.tip))
+            rec["qpos"].append(np.nan_to_num(data.qpos.copy()))
+            rec["qvel"].append(np.nan_to_num(data.qvel.copy()))
+            rec["backbone"].append(np.nan_to_num(scene.to_hole(data.xpos[scene.backbone_bodies])))
+            rec["bending"].append(np.nan_to_num(meas.bending))
+            rec["tlen"].append(np.nan_to_num(data.ten_length[tendons].copy()))
+            rec["tten"].append(np.nan_to_num(-data.actuator_force[acts]))
+            rec["tcmd"].append(data.ctrl[acts].copy())
+            rec["ins"].append(float(np.nan_to_num(meas.insertion)))
+    elif plan.status != "completed":
+        status = f"plan incomplete: {plan.status}"
+
+    times = np.asarray(rec["time"])
+    w, depth_ref, tip_ref, states = plan.sample_many(times)
+    configs = plan.configs_at(times)
+    planned = backbone_points(configs, depth_ref, scene.design, scene.backbone_arclength)
+    from softsim.kinematics import config_from_bending
+
+    env = scene.environment
+    meta: dict[str, Any] = {
+        "scenario_name": scenario.name if scenario is not None else scene.name,
+        "scenario": scenario.to_dict() if scenario is not None else None,
+        "controller": controller.name,
+        "timestep": dt,
+        "control_rate": 1.0 / tick,
+        "record_rate": 1.0 / (tick * record_every),
+        "status": status,
+        "stop_time": stop_time,
+        "stop_reason": stop_reason,
+        "wall_time_s": wall,
+        "sim_time_s": float(data.time),
+        "plan_time_s": plan.plan_time_s,
+        "plan_kind": plan.kind,
+        "plan_status": plan.status,
+        "plan_info": plan.info,
+        "hole_radius": scene.hole_radius,
+        "outer_radius": scene.design.outer_radius,
+        "max_tension": scene.design.max_tension,
+        "slide_locked": scene.slide_locked,
+        "target_labels": [c.label for c in plan.checkpoints],
+        "tendon_names": scene.tendon_names,
+        "rim_geoms": [scene.geom_names[g] for g in np.nonzero(scene.rim_geom)[0]],
+        "environment_geoms": [scene.geom_names[g] for g in np.nonzero(scene.env_geom)[0]],
+        "floor_contacts": floor_contacts,
+        "has_environment": env is not None,
+    }
+    traj = Trajectory(
+        time=times,
+        tip_position=np.asarray(rec["tip"]),
+        tip_reference=tip_ref,
+        qpos=np.asarray(rec["qpos"]),
+        qvel=np.asarray(rec["qvel"]),
+        backbone=np.asarray(rec["backbone"]),
+        backbone_planned=planned,
+        backbone_arclength=scene.backbone_arclength,
+        config_planned=configs,
+        config_measured=config_from_bending(np.asarray(rec["bending"])),
+        tendon_length=np.asarray(rec["tlen"]),
+        tendon_tension=np.asarray(rec["tten"]),
+        tendon_command=np.asarray(rec["tcmd"]),
+        insertion=np.asarray(rec["ins"]),
+        insertion_reference=depth_ref,
+        state=states,
+        targets=np.array([c.point for c in plan.checkpoints]).reshape(-1, 3),
+        checkpoint_time=np.array([c.time for c in plan.checkpoints]),
+        path_points=plan.path_points,
+        contact_time=np.asarray(contacts["time"]),
+        contact_geom1=contacts["g1"],
+        contact_geom2=contacts["g2"],
+        contact_body1=contacts["b1"],
+        contact_body2=contacts["b2"],
+        contact_penetration=np.asarray(contacts["pen"]),
+        contact_normal_force=np.asarray(contacts["force"]),
+        contact_position=np.asarray(contacts["pos"]).reshape(-1, 3),
+        world_from_hole=scene.world_from_hole,
+        meta=meta,
+    )
+    del w
+    return traj
+
+
+def run_scenario(
+    scenario: Any,
+    controller: str | None = None,
+    duration: float | None = None,
+    progress: bool = True,
+) -> tuple[Trajectory, dict[str, Any]]:
+    """Plan, build, run and score a scenario: ``(trajectory, report)``."""
+    from softsim.plan import from_scenario
+
+    plan = from_scenario(scenario)
+    scene = build_scene(scenario)
+    c = scenario.control
+    gains = Gains(tip_gain=c["tip_gain"], shape_gain=c["shape_gain"], pretension=c["pretension"])
+    ctrl = make(controller or scenario.controller, gains, c["rate"])
+    traj = run(
+        scene,
+        plan,
+        ctrl,
+        duration=duration if duration is not None else scenario.run["duration"],
+        record_rate=scenario.run["record_rate"],
+        progress=progress,
+        scenario=scenario,
+    )
+    return traj, metrics.report(traj)
