@@ -83,7 +83,7 @@ def plot_tip_error(traj: Trajectory, path: str | os.PathLike[str]) -> Path:
         ax.text(t, 1.0, f" {s}", transform=ax.get_xaxis_transform(), va="top", color="tab:blue")
     ax.set_xlabel("time (s)")
     ax.set_ylabel("tip error (mm)")
-    ax.set_ylim(bottom=0.0)
+    ax.set_ylim(0.0, 1.15 * max(float(np.nanmax(traj.tip_error)) * MM, 1e-3))
     ax.grid(alpha=0.3)
     ax.legend(loc="upper right")
     ax.set_title(_title(traj, "tip error against time"))
@@ -110,6 +110,7 @@ def plot_shape_error(
     s = traj.backbone_arclength * MM
     fig = _figure()
     ax = fig.add_subplot()
+    top = 0.0
     for t in times:
         if not traj.time[0] - 1e-9 <= t <= traj.time[-1] + 1e-9:
             raise InputError(
@@ -118,10 +119,11 @@ def plot_shape_error(
             )
         i = int(np.argmin(np.abs(traj.time - t)))
         d = np.linalg.norm(traj.backbone[i] - traj.backbone_planned[i], axis=-1) * MM
+        top = max(top, float(np.nanmax(d)))
         ax.plot(s, d, marker=".", ms=3, lw=1.0, label=f"t = {traj.time[i]:.2f} s")
     ax.set_xlabel("arc length from the base (mm)")
     ax.set_ylabel("shape error (mm)")
-    ax.set_ylim(bottom=0.0)
+    ax.set_ylim(0.0, 1.3 * max(top, 1e-3))
     ax.grid(alpha=0.3)
     ax.legend(loc="upper left", fontsize="small")
     ax.set_title(_title(traj, "simulated vs planned backbone"))

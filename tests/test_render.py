@@ -411,3 +411,36 @@ def test_softsim_render_command(model: mujoco.MjModel, tmp_path: Path, capsys) -
     assert main([*args, *size, "--camera", "ceiling"]) == 2
     assert "known cameras: overview, side, tip, track" in capsys.readouterr().err
     assert sorted(os.listdir(out.parent)) == ["clip.mp4", "clip_first.png", "clip_last.png"]
+
+
+# --- plots -------------------------------------------------------------------------------------
+def test_plots_of_a_run(model: mujoco.MjModel, tmp_path: Path) -> None:
+    import imageio.v3 as iio
+
+    from softsim import plots
+
+    traj = make_trajectory(model, rate=20.0)
+    out = plots.plot_run(traj, tmp_path / "renders", "standin")
+    assert sorted(out) == ["hole_clearance", "shape_error", "tendon_tension", "tip_error"]
+    for kind, path in out.items():
+        assert path.name == f"standin_{kind}.png"
+        image = iio.imread(path)
+        assert image.shape[:2] == (400, 700) and image.std() > 5
+    assert sorted(p.name for p in (tmp_path / "renders").iterdir()) == sorted(
+        p.name for p in out.values()
+    )
+    # the shape-error curves include the first and the last sample; a run without a hole has no
+    # clearance plot and writes no file
+    assert plots.default_shape_times(traj)[0] == 0.0
+    assert plots.default_shape_times(traj)[-1] == DURATION
+    free = Trajectory(
+        time=traj.time,
+        tip_position=traj.tip_position,
+        tip_reference=traj.tip_reference,
+        backbone=traj.backbone,
+        backbone_planned=traj.backbone_planned,
+        backbone_arclength=traj.backbone_arclength,
+    )
+    with pytest.raises(Exception, match="does not pass an entry hole"):
+        plots.plot_hole_clearance(free, tmp_path / "x.png")
+    assert not (tmp_path / "x.png").exists()

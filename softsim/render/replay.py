@@ -265,8 +265,7 @@ def rebuild_model(trajectory: Trajectory) -> mujoco.MjModel:
     from softsim.sim import run as run_module
 
     scenario = scenario_module.from_dict(scenario_dict, source="trajectory metadata")
-    scene = run_module.build_scene(scenario)
-    return scene if isinstance(scene, mujoco.MjModel) else scene.compile()
+    return run_module.build_scene(scenario).model
 
 
 def load_replay(path: str, model: mujoco.MjModel | None = None) -> Replay:
