@@ -8,6 +8,7 @@ Defaults favour speed on a CPU rasteriser: no multisampling, no shadows, no refl
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -22,6 +23,10 @@ TRACK_CAMERA = "track"
 TIP_CAMERA = "tip"
 LAYOUTS = ("single", "side-by-side")
 QUALITIES = ("fast", "good")
+FAST_SLICES = 12
+"""Slices of round geoms in the ``fast`` preset (MuJoCo's default is 28)."""
+FAST_STACKS = 8
+"""Stacks of capsules and spheres in the ``fast`` preset (MuJoCo's default is 16)."""
 
 
 class UnknownCameraError(InputError):
@@ -60,11 +65,12 @@ class FrameRenderer:
     """Off-screen renderer of one model at a fixed size, reused for every frame.
 
     Args:
-        model: the compiled model; its off-screen buffer size, multisampling and shadow-map size
-            are raised/set here so the requested frame fits (they only affect rendering).
+        model: the compiled model; the renderer keeps a copy whose off-screen buffer, sampling
+            and tessellation it sets (the caller's model is left as it is).
         width, height: frame size in pixels.
-        quality: ``"fast"`` (no multisampling, no shadows, no reflections; the CPU default) or
-            ``"good"`` (4x multisampling, shadows with a 2048 map, reflections).
+        quality: ``"fast"`` (no multisampling, no shadows, no reflections, round geoms with 12
+            slices; the CPU default) or ``"good"`` (4x multisampling, shadows with a 2048 map,
+            reflections, the model's own tessellation).
         shadows, multisamples: override the quality preset's choice.
         style: overlay colours and sizes.
     """
@@ -91,13 +97,20 @@ class FrameRenderer:
         samples = (4 if good else 0) if multisamples is None else int(multisamples)
         if samples not in (0, 2, 4, 8, 16):
             raise InputError(f"multisamples: expected 0, 2, 4, 8 or 16, got {multisamples!r}")
-        self.model = model
+        # a private copy: the buffer size and quality settings below must not leak into the
+        # caller's model (MjData of the original works with it: same sizes)
+        self.model = model = copy.copy(model)
         vis = model.vis
         vis.global_.offwidth = max(int(vis.global_.offwidth), self.width)
         vis.global_.offheight = max(int(vis.global_.offheight), self.height)
         vis.quality.offsamples = samples
         if self.shadows:
             vis.quality.shadowsize = 2048
+        if not good:
+            # coarser tessellation of cylinders, capsules and spheres: the software rasteriser's
+            # cost is mostly triangles, and at video sizes a 12-sided disc looks round
+            vis.quality.numslices = min(int(vis.quality.numslices), FAST_SLICES)
+            vis.quality.numstacks = min(int(vis.quality.numstacks), FAST_STACKS)
         self.backend = gl.check_backend_name()
         self._gl = gl.create_context(self.width, self.height, self.backend)
         try:

@@ -30,19 +30,17 @@ class OverlayStyle:
     line_width_px: float = 2.0
 
 
-def simplify_polyline(
+def simplify_indices(
     points: np.ndarray, tolerance: float = 2e-4, max_points: int = 256
 ) -> np.ndarray:
-    """Drop points that lie within ``tolerance`` (m) of the line through their neighbours
-    (Ramer-Douglas-Peucker), then thin evenly to at most ``max_points`` (ends kept).
-
-    A path sampled every few millimetres becomes a few dozen segments without moving its corners,
-    which keeps the overlay's cost per frame low.
-    """
+    """Indices of the points to keep so that no dropped point lies farther than ``tolerance`` (m)
+    from the kept polyline (Ramer-Douglas-Peucker), thinned evenly to at most ``max_points``
+    (the ends are always kept). Non-finite points are never kept."""
     pts = np.asarray(points, dtype=float).reshape(-1, 3)
-    pts = pts[np.all(np.isfinite(pts), axis=1)]
+    finite = np.nonzero(np.all(np.isfinite(pts), axis=1))[0]
+    pts = pts[finite]
     if len(pts) <= 2:
-        return pts.copy()
+        return finite
     keep = np.zeros(len(pts), dtype=bool)
     keep[[0, -1]] = True
     stack = [(0, len(pts) - 1)]
@@ -64,11 +62,22 @@ def simplify_polyline(
             m = i + 1 + k
             keep[m] = True
             stack.extend(((i, m), (m, j)))
-    out = pts[keep]
+    out = np.nonzero(keep)[0]
     if len(out) > max_points:
-        idx = np.unique(np.linspace(0, len(out) - 1, max_points).round().astype(int))
-        out = out[idx]
-    return out
+        out = out[np.unique(np.linspace(0, len(out) - 1, max_points).round().astype(int))]
+    return finite[out]
+
+
+def simplify_polyline(
+    points: np.ndarray, tolerance: float = 2e-4, max_points: int = 256
+) -> np.ndarray:
+    """The polyline through the points :func:`simplify_indices` keeps.
+
+    A path sampled every few millimetres becomes a few dozen segments without moving its corners,
+    which keeps the overlay's cost per frame low.
+    """
+    pts = np.asarray(points, dtype=float).reshape(-1, 3)
+    return pts[simplify_indices(pts, tolerance, max_points)]
 
 
 class OverlayDrawer:

@@ -17,13 +17,15 @@ import numpy as np
 from softsim import metrics
 from softsim.errors import InputError
 from softsim.render.engine import FrameOverlays
-from softsim.render.overlays import OVERLAY_KINDS, simplify_polyline
+from softsim.render.overlays import OVERLAY_KINDS, simplify_indices, simplify_polyline
 from softsim.trajectory import Trajectory
 
 MAX_GHOST_POINTS = 48
 """The planned body is resampled to at most this many points (tube pieces) per frame."""
-MAX_TRACE_POINTS = 300
-"""The tip trace keeps at most this many recorded points (a fixed stride over the run)."""
+MAX_TRACE_POINTS = 200
+"""The tip trace keeps at most this many recorded points (simplified once for the whole run)."""
+TRACE_TOLERANCE = 3e-4
+"""Recorded tip points within this distance (m) of the simplified trace are not drawn."""
 
 
 def forward_positions(model: mujoco.MjModel, data: mujoco.MjData) -> None:
@@ -112,7 +114,7 @@ class Replay:
         self.insertion = traj.insertion if traj.insertion.shape[0] == traj.n_samples else None
         self.state = traj.state
         self.hole_clearance = self._clearance()
-        self._trace_stride = max(1, math.ceil(traj.n_samples / MAX_TRACE_POINTS))
+        self._trace_keep = simplify_indices(self.tip_world, TRACE_TOLERANCE, MAX_TRACE_POINTS)
 
     def _clearance(self) -> np.ndarray | None:
         """Entry-hole clearance at every sample (m; NaN where the body does not cross the wall)."""
@@ -190,8 +192,8 @@ class Replay:
         i, w = self._locate(t)
         trace = ghost = None
         if "trace" in kinds:
-            past = self.tip_world[: i + 1 : self._trace_stride]
-            trace = np.vstack([past, self._lerp(self.tip_world, i, w)])
+            kept = self._trace_keep[: int(np.searchsorted(self._trace_keep, i, side="right"))]
+            trace = np.vstack([self.tip_world[kept], self._lerp(self.tip_world, i, w)])
         if "ghost" in kinds and self.ghost_world is not None:
             ghost = self._lerp(self.ghost_world, i, w)
         return FrameOverlays(
