@@ -62,6 +62,7 @@ GL_NODES = 16
 NEWTON_TOL = 1e-14
 ACCEPT_TIP = 1e-9
 THETA_SLACK = 1e-12
+STRAIGHT_TOL = 1e-10
 
 
 class UnreachableError(SoftsimError, ValueError):
@@ -227,22 +228,20 @@ def parse_posture(posture: dict[str, Any]) -> tuple[Posture, _Options]:
 
 
 def check_reach(target: np.ndarray, design: ArmDesign) -> None:
-    """Raise UnreachableError when the target is farther than the arm's total length."""
+    """Raise UnreachableError when the target is farther than the arm's total length.
+
+    The straight arm's tip (0, 0, L_tot) is at exactly that distance; targets within
+    STRAIGHT_TOL of it are accepted (and solved as the straight arm).
+    """
     dist = float(np.linalg.norm(target))
     reach = design.total_length
-    if dist > reach:
+    off_straight = float(np.linalg.norm(target - np.array([0.0, 0.0, reach])))
+    if dist > reach * (1.0 + 4e-16) and off_straight > STRAIGHT_TOL:
         raise UnreachableError(
             f"target ({', '.join(f'{v:g}' for v in target)}) m is {dist - reach:.6g} m beyond "
             f"the arm's reach ({reach:g} m = total length; distance {dist:.6g} m)",
             "beyond_reach",
             {"distance_m": dist, "reach_m": reach, "excess_m": dist - reach},
-        )
-    if dist == reach and (target[0] != 0.0 or target[1] != 0.0 or target[2] < 0.0):
-        raise UnreachableError(
-            f"target at exactly the arm's length ({reach:g} m) is reachable only straight ahead "
-            "on the z axis",
-            "beyond_reach",
-            {"distance_m": dist, "reach_m": reach, "excess_m": 0.0},
         )
 
 
@@ -389,7 +388,7 @@ _BRANCHES = ((2.0, 0.0), (6.0, -6.0), (-2.0, 6.0))
 
 def _branch_guess(branch: int, gamma: float) -> tuple[float, float]:
     k1, k2 = _BRANCHES[branch]
-    g = gamma if abs(gamma) > 0.05 else 0.3
+    g = gamma if (branch == 0 and gamma != 0.0) or abs(gamma) > 0.05 else 0.3
     return k1 * g, k2 * g
 
 
@@ -1098,16 +1097,19 @@ def _build(p: np.ndarray, design: ArmDesign, fit: _Fit, post: Posture, label: st
 # --------------------------------------------------------------------------- public solve
 
 
-def _candidates(post: Posture, opts: _Options) -> list[tuple[str, Posture, str, bool]]:
+def _candidates(
+    post: Posture, opts: _Options, gamma: float = 1.0
+) -> list[tuple[str, Posture, str, bool]]:
     """The postures tried in order: (label, posture, continuation group, nested allowed).
 
     Primary first (fast Newton only, when it applies and fallbacks are on); then, for knobs the
-    caller did not set, a widening a3 scan in each direction (each step warm-started from the
-    previous one's solution: a continuation that reaches the base-heavy curvature far sideways
-    targets need), the primary posture by the nested SPEC algorithm (with its 25-length scan),
-    the other set-P initial guesses, a4, the spatial twist b1, and the CB set. Planar set-P
-    alternatives use only the fast Newton (the nested path costs fifty times more and, on 1,000
-    random targets, never rescued a posture the fast path had failed).
+    caller did not set: a widening a3 scan in each direction, in units of the target's polar
+    angle gamma, each step warm-started from the previous one's solution (a continuation that
+    reaches the base-heavy curvature far sideways targets need); the primary posture by the
+    nested SPEC algorithm (with its 25-length scan); the other set-P initial guesses; a4; the
+    spatial twist b1; the CB set. Planar set-P alternatives use only the fast Newton (the nested
+    path costs fifty times more and, on 1,000 random targets, never rescued a posture the fast
+    path had failed).
     """
     fast = _fast_applies(post)
     out = [("primary", post, "primary", not (fast and opts.fallback))]
@@ -1116,9 +1118,10 @@ def _candidates(post: Posture, opts: _Options) -> list[tuple[str, Posture, str, 
     ex = opts.explicit
     rest = post.extra[1:]
     if post.mode_set == "P" and "a3" not in ex:
+        scale = max(abs(gamma), 1e-6)
         for sg in (1.0, -1.0):
             for v in (0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0):
-                a3 = sg * v
+                a3 = float(f"{sg * v * scale:.4g}")
                 cand = replace_posture(post, extra=(a3, *rest))
                 out.append((f"posture:a3={a3:g}", cand, f"a3{sg:+g}", False))
     if fast:
@@ -1198,7 +1201,8 @@ def _solve_core(
     last: dict[str, _Fit] = {}
     if warm is not None:
         last["primary"] = warm
-    for label, cand, group, nested in _candidates(post, opts):
+    gamma = math.atan2(math.hypot(p[0], p[1]), p[2])
+    for label, cand, group, nested in _candidates(post, opts, gamma):
         if label == "nested" and failures[0][1].reason == "theta_max":
             continue  # the nested path would find the same over-bent solution
         try:
@@ -1224,7 +1228,7 @@ def _fast_applies(post: Posture) -> bool:
 def _straight(p: np.ndarray, design: ArmDesign, post: Posture) -> IKSolution | None:
     """The straight arm for the target (0, 0, L_tot), where every backbone solve is singular."""
     total = design.total_length
-    if p[0] != 0.0 or p[1] != 0.0 or abs(p[2] - total) > 1e-15 * total:
+    if float(np.linalg.norm(p - np.array([0.0, 0.0, total]))) > STRAIGHT_TOL:
         return None
     n = design.n_segments
     bb = Backbone(post.mode_set, (0.0, 0.0, *post.extra), 0.0, post.b1, total)
