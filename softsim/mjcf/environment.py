@@ -1,0 +1,599 @@
+"""MjSpec builder of the NESF: the entry wall with its round hole, the enclosure and a narrow pipe.
+
+Everything is laid out in the **hole frame** (the insertion frame of SPEC 6.1): origin at the centre
+of the hole on the entry wall's outer face, +z along the insertion direction, so the wall occupies
+0 <= z <= ``wall_thickness`` and the enclosure lies at z > 0. A ``softsim.paths`` path starts at the
+origin tangent to +z; the pipe follows it from the wall's back face to its end.
+
+Collision geometry is convex (MuJoCo collides a mesh through its convex hull, which would fill the
+hole): the hole is a ring of boxes whose inner faces are tangent to the true circle, so the opening
+is the regular polygon circumscribing it; contact happens at most ``R (1 / cos(pi / n) - 1)`` beyond
+the circle (``hole_tolerance``, 0.5 mm by default) and never inside it. The pipe is the same ring
+extruded along the path: one ring of ``pipe_pieces`` boxes every ``pipe_spacing`` of arc length.
+What the camera sees are trimesh meshes (the wall with a truly round hole, the pipe as a tube),
+visual only. Every dimension is a field of the frozen :class:`EnvironmentDesign`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+import trimesh
+
+from softsim.errors import InputError
+from softsim.mjcf._common import (
+    ENV_CONAFFINITY,
+    ENV_CONTYPE,
+    ensure_classes,
+    frame_from_z,
+    quat_from_matrix,
+    set_numeric,
+    set_options,
+)
+from softsim.paths import Path, arc, join, straight
+
+
+def _default_pipe() -> Path:
+    """The default pipe centre line: 0.10 m straight behind the hole, then 60 deg on R = 0.35 m."""
+    return join(straight(0.10), arc(0.35, math.radians(60.0)))
+
+
+def _num(name: str, value: object, *, positive: bool = True, allow_zero: bool = False) -> float:
+    try:
+        v = float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise InputError(f"{name}: expected a number, got {value!r}") from None
+    if not math.isfinite(v):
+        raise InputError(f"{name}: expected a finite number, got {value!r}")
+    if positive and (v < 0.0 or (v == 0.0 and not allow_zero)):
+        raise InputError(f"{name}: expected a value {'>=' if allow_zero else '>'} 0, got {value!r}")
+    return v
+
+
+@dataclass(frozen=True)
+class Obstacle:
+    """A box obstacle in the hole frame: centre (m), half sizes (m), intrinsic x-y-z Euler (rad)."""
+
+    center: tuple[float, float, float]
+    half_size: tuple[float, float, float]
+    euler: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+    def __post_init__(self) -> None:
+        for fname in ("center", "half_size", "euler"):
+            value = getattr(self, fname)
+            try:
+                arr = np.asarray(value, dtype=float)
+            except (TypeError, ValueError):
+                raise InputError(f"obstacle.{fname}: expected 3 numbers, got {value!r}") from None
+            if arr.shape != (3,) or not np.all(np.isfinite(arr)):
+                raise InputError(f"obstacle.{fname}: expected 3 finite numbers, got {value!r}")
+            if fname == "half_size" and np.any(arr <= 0.0):
+                raise InputError(f"obstacle.half_size: expected 3 values > 0, got {value!r}")
+            object.__setattr__(self, fname, tuple(float(v) for v in arr))
+
+
+@dataclass(frozen=True)
+class EnvironmentDesign:
+    """The NESF's dimensions (SI units, hole frame).
+
+    Attributes:
+        hole_diameter: diameter of the entry hole (m), 30 mm as in the experiment.
+        hole_tolerance: largest distance beyond the true circle at which contact may happen (m).
+        hole_pieces: boxes in the hole ring; ``None`` = the fewest meeting ``hole_tolerance``,
+            at least 24.
+        wall_thickness: thickness of the entry wall (m).
+        enclosure_size: ``(x, y, z)`` extent of the enclosure box behind the wall (m); the wall is
+            its z = 0 face, centred on the hole in y; ``None`` = the pipe's and obstacles'
+            bounding box plus ``enclosure_margin``, at least 0.2 m wide.
+        enclosure_margin: clearance around the pipe for the automatic enclosure size (m).
+        enclosure_walls: add the enclosure's side and back walls (collision and visual).
+        pipe: centre line of the pipe (a ``softsim.paths.Path``), or ``None`` for no pipe.
+        pipe_inner_radius: inner radius of the pipe (m).
+        pipe_wall_thickness: wall thickness of the pipe (m).
+        pipe_pieces: boxes per pipe ring.
+        pipe_spacing: arc length between pipe rings (m).
+        obstacles: box obstacles (:class:`Obstacle`), in the hole frame.
+        friction: sliding friction coefficient of every environment surface.
+    """
+
+    hole_diameter: float = 0.030
+    hole_tolerance: float = 0.0005
+    hole_pieces: int | None = None
+    wall_thickness: float = 0.005
+    enclosure_size: tuple[float, float, float] | None = None
+    enclosure_margin: float = 0.05
+    enclosure_walls: bool = True
+    pipe: Path | None = field(default_factory=_default_pipe)
+    pipe_inner_radius: float = 0.030
+    pipe_wall_thickness: float = 0.004
+    pipe_pieces: int = 12
+    pipe_spacing: float = 0.02
+    obstacles: tuple[Obstacle, ...] = ()
+    friction: float = 0.3
+
+    def __post_init__(self) -> None:
+        _num("hole_diameter", self.hole_diameter)
+        _num("hole_tolerance", self.hole_tolerance)
+        _num("wall_thickness", self.wall_thickness)
+        _num("enclosure_margin", self.enclosure_margin, allow_zero=True)
+        _num("pipe_inner_radius", self.pipe_inner_radius)
+        _num("pipe_wall_thickness", self.pipe_wall_thickness)
+        _num("pipe_spacing", self.pipe_spacing)
+        _num("friction", self.friction, allow_zero=True)
+        if self.hole_pieces is not None:
+            if isinstance(self.hole_pieces, bool) or not isinstance(self.hole_pieces, int):
+                raise InputError(f"hole_pieces: expected an integer >= 8, got {self.hole_pieces!r}")
+            if self.hole_pieces < 8:
+                raise InputError(f"hole_pieces: expected an integer >= 8, got {self.hole_pieces!r}")
+            dev = self.hole_radius * (1.0 / math.cos(math.pi / self.hole_pieces) - 1.0)
+            if dev > self.hole_tolerance:
+                raise InputError(
+                    f"hole_pieces: {self.hole_pieces} boxes put contact up to {dev * 1e3:.3f} mm "
+                    f"beyond the circle, more than hole_tolerance = "
+                    f"{self.hole_tolerance * 1e3:.3f} mm; expected at least "
+                    f"{_pieces_for(self.hole_radius, self.hole_tolerance)}"
+                )
+        if isinstance(self.pipe_pieces, bool) or not isinstance(self.pipe_pieces, int):
+            raise InputError(f"pipe_pieces: expected an integer >= 6, got {self.pipe_pieces!r}")
+        if self.pipe_pieces < 6:
+            raise InputError(f"pipe_pieces: expected an integer >= 6, got {self.pipe_pieces!r}")
+        if self.pipe is not None:
+            for attr in ("length", "points", "tangents"):
+                if not hasattr(self.pipe, attr):
+                    raise InputError(
+                        f"pipe: expected a softsim.paths.Path (with {attr}), got {self.pipe!r}"
+                    )
+            if float(self.pipe.length) <= self.wall_thickness:
+                raise InputError(
+                    f"pipe: expected a path longer than wall_thickness ({self.wall_thickness} m), "
+                    f"got length {self.pipe.length!r}"
+                )
+            if self.pipe_inner_radius <= self.hole_radius:
+                raise InputError(
+                    f"pipe_inner_radius: expected a radius above the hole's "
+                    f"({self.hole_radius} m) so the pipe does not narrow the hole, "
+                    f"got {self.pipe_inner_radius!r}"
+                )
+        obstacles = tuple(self.obstacles)
+        for i, ob in enumerate(obstacles):
+            if not isinstance(ob, Obstacle):
+                raise InputError(f"obstacles[{i}]: expected a softsim.mjcf.Obstacle, got {ob!r}")
+        object.__setattr__(self, "obstacles", obstacles)
+        if self.enclosure_size is not None:
+            try:
+                size = np.asarray(self.enclosure_size, dtype=float)
+            except (TypeError, ValueError):
+                raise InputError(
+                    f"enclosure_size: expected 3 lengths in m, got {self.enclosure_size!r}"
+                ) from None
+            if size.shape != (3,) or not np.all(np.isfinite(size)) or np.any(size <= 0.0):
+                raise InputError(
+                    f"enclosure_size: expected 3 lengths > 0 in m, got {self.enclosure_size!r}"
+                )
+            object.__setattr__(self, "enclosure_size", tuple(float(v) for v in size))
+        lo, hi = self.enclosure_bounds
+        a = self.ring_outer_half
+        if lo[0] > -a - 0.01 or hi[0] < a + 0.01 or lo[1] > -a - 0.01 or hi[1] < a + 0.01:
+            raise InputError(
+                f"enclosure_size: the entry wall must extend at least {a + 0.01:.3f} m around "
+                f"the hole in x and y, got bounds x [{lo[0]:.3f}, {hi[0]:.3f}], "
+                f"y [{lo[1]:.3f}, {hi[1]:.3f}] m"
+            )
+
+    @property
+    def hole_radius(self) -> float:
+        """Radius of the entry hole (m)."""
+        return 0.5 * float(self.hole_diameter)
+
+    @property
+    def n_hole_pieces(self) -> int:
+        """Boxes in the hole ring."""
+        if self.hole_pieces is not None:
+            return int(self.hole_pieces)
+        return max(24, _pieces_for(self.hole_radius, self.hole_tolerance))
+
+    @property
+    def hole_contact_radius(self) -> float:
+        """Circumradius of the polygonal opening: the farthest contact from the centre (m)."""
+        return self.hole_radius / math.cos(math.pi / self.n_hole_pieces)
+
+    @property
+    def ring_outer_half(self) -> float:
+        """Half side of the square the 4 outer wall plates leave open around the ring (m)."""
+        return self.hole_contact_radius + 0.002
+
+    @property
+    def enclosure_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """Lower and upper corners of the enclosure box in the hole frame (m)."""
+        if self.enclosure_size is not None:
+            sx, sy, sz = self.enclosure_size
+            lo = np.array([-0.5 * sx, -0.5 * sy, 0.0])
+            return lo, lo + np.array([sx, sy, sz])
+        pts = [np.array([[0.0, 0.0, self.wall_thickness]])]
+        pad = self.enclosure_margin
+        if self.pipe is not None:
+            u = np.linspace(0.0, float(self.pipe.length), 200)
+            pts.append(np.asarray(self.pipe.points(u)))
+            pad += self.pipe_inner_radius + self.pipe_wall_thickness
+        for ob in self.obstacles:
+            c, h = np.asarray(ob.center), np.linalg.norm(ob.half_size)
+            pts.append(np.array([c - h, c + h]))
+        allp = np.concatenate(pts)
+        lo = allp.min(axis=0) - pad
+        hi = allp.max(axis=0) + pad
+        lo = np.minimum(lo, [-0.1, -0.1, 0.0])
+        hi = np.maximum(hi, [0.1, 0.1, 0.1])
+        lo[2] = 0.0
+        return np.round(lo, 4), np.round(hi, 4)
+
+
+def _pieces_for(radius: float, tolerance: float) -> int:
+    """Fewest boxes whose circumscribed polygon stays within ``tolerance`` of the circle."""
+    return max(8, math.ceil(math.pi / math.acos(radius / (radius + tolerance))))
+
+
+def _add_box(
+    body: mujoco.MjsBody,
+    cls: mujoco.MjsDefault,
+    name: str,
+    center: np.ndarray,
+    rot: np.ndarray,
+    half: Sequence[float],
+    friction: float,
+    rgba: Sequence[float],
+) -> None:
+    geom = body.add_geom(
+        cls,
+        name=name,
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        size=[float(v) for v in half],
+        pos=[float(v) for v in center],
+        quat=[float(v) for v in quat_from_matrix(rot)],
+        rgba=list(rgba),
+    )
+    geom.contype = ENV_CONTYPE
+    geom.conaffinity = ENV_CONAFFINITY
+    geom.friction = [friction, 0.005, 0.0001]
+
+
+def wall_mesh(env: EnvironmentDesign, segments: int = 96) -> trimesh.Trimesh:
+    """Watertight mesh of the entry wall with a truly round hole (hole frame, m)."""
+    lo, hi = env.enclosure_bounds
+    x0, x1, y0, y1 = lo[0], hi[0], lo[1], hi[1]
+    r, t = env.hole_radius, env.wall_thickness
+    ang = 2.0 * math.pi * np.arange(segments) / segments
+    inner = np.column_stack([r * np.cos(ang), r * np.sin(ang)])
+    # Outer loop: rays at the same angles hit the rectangle, plus its four corners.
+    outer_pts, outer_ang = [], []
+    for a in ang:
+        c, s = math.cos(a), math.sin(a)
+        ts = []
+        if c > 1e-12:
+            ts.append(x1 / c)
+        if c < -1e-12:
+            ts.append(x0 / c)
+        if s > 1e-12:
+            ts.append(y1 / s)
+        if s < -1e-12:
+            ts.append(y0 / s)
+        d = min(ts)
+        outer_pts.append((d * c, d * s))
+        outer_ang.append(a)
+    for cx, cy in ((x1, y1), (x0, y1), (x0, y0), (x1, y0)):
+        outer_pts.append((cx, cy))
+        outer_ang.append(math.atan2(cy, cx) % (2.0 * math.pi))
+    order = np.argsort(np.asarray(outer_ang), kind="stable")
+    outer = np.asarray(outer_pts)[order]
+    outer_a = np.asarray(outer_ang)[order]
+    ni, no = len(inner), len(outer)
+    # Zip the two loops by angle into a triangle strip (indices: inner 0..ni-1, outer ni..).
+    tris = []
+    i = j = 0
+    while i < ni or j < no:
+        ai = ang[(i + 1) % ni] + (2.0 * math.pi if i + 1 >= ni else 0.0)
+        ao = outer_a[(j + 1) % no] + (2.0 * math.pi if j + 1 >= no else 0.0)
+        if j >= no or (i < ni and ai <= ao):
+            tris.append((i % ni, (i + 1) % ni, ni + j % no))
+            i += 1
+        else:
+            tris.append((i % ni, ni + (j + 1) % no, ni + j % no))
+            j += 1
+    flat = np.concatenate([inner, outer])
+    n2 = len(flat)
+    verts = np.concatenate(
+        [np.column_stack([flat, np.zeros(n2)]), np.column_stack([flat, np.full(n2, t)])]
+    )
+    faces = []
+    for a, b, c in tris:
+        faces.append((a, b, c))  # the strip runs clockwise seen from +z: front face looks along -z
+        faces.append((a + n2, c + n2, b + n2))  # back face looks along +z
+    for k in range(ni):  # hole wall, normals towards the axis
+        a, b = k, (k + 1) % ni
+        faces.append((a, a + n2, b))
+        faces.append((b, a + n2, b + n2))
+    for k in range(no):  # outer rim, normals outwards
+        a, b = ni + k, ni + (k + 1) % no
+        faces.append((a, b, a + n2))
+        faces.append((b, b + n2, a + n2))
+    return _oriented(trimesh.Trimesh(vertices=verts, faces=np.asarray(faces), process=False))
+
+
+def _oriented(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
+    """The mesh with outward normals (positive signed volume)."""
+    if mesh.volume < 0.0:
+        mesh.invert()
+    return mesh
+
+
+def _pipe_frames(env: EnvironmentDesign, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Points and rotation-minimising frames of the pipe centre line at arc lengths u."""
+    path = env.pipe
+    assert path is not None
+    pts = np.asarray(path.points(u), dtype=float)
+    if hasattr(path, "frame"):
+        rots = np.stack([np.asarray(path.frame(float(s)))[:3, :3] for s in u])
+        return pts, rots
+    tans = np.asarray(path.tangents(u), dtype=float)
+    rots = np.empty((len(u), 3, 3))
+    rots[0] = frame_from_z(tans[0])
+    for i in range(1, len(u)):  # parallel transport of the previous x axis
+        rots[i] = frame_from_z(tans[i], rots[i - 1][:, 0])
+    return pts, rots
+
+
+def pipe_mesh(env: EnvironmentDesign, around: int = 24, step: float = 0.008) -> trimesh.Trimesh:
+    """Watertight tube mesh of the pipe (inner and outer surface, end rings), hole frame."""
+    assert env.pipe is not None
+    u0, u1 = env.wall_thickness, float(env.pipe.length)
+    n_st = max(2, math.ceil((u1 - u0) / step) + 1)
+    u = np.linspace(u0, u1, n_st)
+    pts, rots = _pipe_frames(env, u)
+    ang = 2.0 * math.pi * np.arange(around) / around
+    circle = np.column_stack([np.cos(ang), np.sin(ang), np.zeros(around)])
+    ri, ro = env.pipe_inner_radius, env.pipe_inner_radius + env.pipe_wall_thickness
+    dirs = np.einsum("sij,aj->sai", rots, circle)
+    inner = pts[:, None, :] + ri * dirs
+    outer = pts[:, None, :] + ro * dirs
+    verts = np.concatenate([inner.reshape(-1, 3), outer.reshape(-1, 3)])
+    off = n_st * around
+    faces = []
+    for s in range(n_st - 1):
+        for a in range(around):
+            b = (a + 1) % around
+            i00, i01 = s * around + a, s * around + b
+            i10, i11 = (s + 1) * around + a, (s + 1) * around + b
+            faces += [(i00, i10, i01), (i01, i10, i11)]  # inner surface
+            faces += [(i00 + off, i01 + off, i10 + off), (i01 + off, i11 + off, i10 + off)]
+    for s, flip in ((0, False), (n_st - 1, True)):
+        for a in range(around):
+            b = (a + 1) % around
+            ia, ib = s * around + a, s * around + b
+            tri1, tri2 = (ia, ib, ia + off), (ib, ib + off, ia + off)
+            if flip:
+                tri1, tri2 = tri1[::-1], tri2[::-1]
+            faces += [tri1, tri2]
+    return _oriented(trimesh.Trimesh(vertices=verts, faces=np.asarray(faces), process=False))
+
+
+def _add_mesh(spec: mujoco.MjSpec, name: str, mesh: trimesh.Trimesh) -> None:
+    old = spec.mesh(name)
+    if old is not None:
+        spec.delete(old)
+    spec.add_mesh(
+        name=name,
+        uservert=np.asarray(mesh.vertices, dtype=np.float32).reshape(-1).tolist(),
+        userface=np.asarray(mesh.faces, dtype=np.int32).reshape(-1).tolist(),
+    )
+
+
+def build_environment(
+    spec: mujoco.MjSpec,
+    parent: mujoco.MjsBody,
+    env: EnvironmentDesign,
+    *,
+    pos: Sequence[float] = (0.0, 0.0, 0.0),
+    quat: Sequence[float] = (1.0, 0.0, 0.0, 0.0),
+) -> mujoco.MjsBody:
+    """Add the NESF (static body ``nesf`` at the hole frame ``pos``/``quat``) to ``parent``."""
+    visual, collision = ensure_classes(spec)
+    if spec.body("nesf") is not None:
+        raise InputError("spec: already contains an environment (body 'nesf')")
+    root = parent.add_body(name="nesf", pos=list(pos), quat=list(quat))
+    root.add_site(name="hole", size=[0.003], rgba=[0.1, 0.9, 0.9, 1.0])
+    fr = float(env.friction)
+    eye = np.eye(3)
+    wall_rgba = [0.55, 0.55, 0.6, 0.5]
+    lo, hi = env.enclosure_bounds
+    t = env.wall_thickness
+
+    # Entry wall: ring of boxes around the hole, four plates around the ring.
+    wall = root.add_body(name="nesf_wall")
+    n = env.n_hole_pieces
+    r = env.hole_radius
+    a = env.ring_outer_half
+    depth = a * math.sqrt(2.0) - r + 0.002
+    half_w = (r + depth) * math.tan(math.pi / n)
+    for p in range(n):
+        phi = 2.0 * math.pi * p / n
+        radial = np.array([math.cos(phi), math.sin(phi), 0.0])
+        tang = np.array([-math.sin(phi), math.cos(phi), 0.0])
+        rot = np.column_stack([radial, tang, [0.0, 0.0, 1.0]])
+        centre = (r + 0.5 * depth) * radial + np.array([0.0, 0.0, 0.5 * t])
+        _add_box(
+            wall,
+            collision,
+            f"hole_ring_{p}",
+            centre,
+            rot,
+            [0.5 * depth, half_w, 0.5 * t],
+            fr,
+            wall_rgba,
+        )
+    plates = [
+        ("plate_px", (a, hi[0]), (lo[1], hi[1])),
+        ("plate_nx", (lo[0], -a), (lo[1], hi[1])),
+        ("plate_py", (-a, a), (a, hi[1])),
+        ("plate_ny", (-a, a), (lo[1], -a)),
+    ]
+    for name, (xa, xb), (ya, yb) in plates:
+        centre = np.array([0.5 * (xa + xb), 0.5 * (ya + yb), 0.5 * t])
+        _add_box(
+            wall,
+            collision,
+            name,
+            centre,
+            eye,
+            [0.5 * (xb - xa), 0.5 * (yb - ya), 0.5 * t],
+            fr,
+            wall_rgba,
+        )
+    _add_mesh(spec, "nesf_wall", wall_mesh(env))
+    wall.add_geom(
+        visual,
+        name="nesf_wall_visual",
+        type=mujoco.mjtGeom.mjGEOM_MESH,
+        meshname="nesf_wall",
+        rgba=[0.7, 0.7, 0.75, 1.0],
+    )
+
+    if env.enclosure_walls:
+        box = root.add_body(name="nesf_enclosure")
+        th = 0.004
+        size = hi - lo
+        mid = 0.5 * (lo + hi)
+        sides = [
+            (
+                "enclosure_px",
+                [hi[0] + 0.5 * th, mid[1], mid[2]],
+                [0.5 * th, 0.5 * size[1], 0.5 * size[2]],
+            ),
+            (
+                "enclosure_nx",
+                [lo[0] - 0.5 * th, mid[1], mid[2]],
+                [0.5 * th, 0.5 * size[1], 0.5 * size[2]],
+            ),
+            (
+                "enclosure_py",
+                [mid[0], hi[1] + 0.5 * th, mid[2]],
+                [0.5 * size[0], 0.5 * th, 0.5 * size[2]],
+            ),
+            (
+                "enclosure_ny",
+                [mid[0], lo[1] - 0.5 * th, mid[2]],
+                [0.5 * size[0], 0.5 * th, 0.5 * size[2]],
+            ),
+            (
+                "enclosure_back",
+                [mid[0], mid[1], hi[2] + 0.5 * th],
+                [0.5 * size[0], 0.5 * size[1], 0.5 * th],
+            ),
+        ]
+        for name, centre, half in sides:
+            _add_box(box, collision, name, np.asarray(centre), eye, half, fr, wall_rgba)
+            box.add_geom(
+                visual,
+                name=f"{name}_visual",
+                type=mujoco.mjtGeom.mjGEOM_BOX,
+                size=list(half),
+                pos=list(centre),
+                rgba=[0.8, 0.8, 0.85, 0.12],
+            )
+
+    if env.pipe is not None:
+        pipe = root.add_body(name="nesf_pipe")
+        u0, u1 = env.wall_thickness, float(env.pipe.length)
+        rings = max(1, math.ceil((u1 - u0) / env.pipe_spacing))
+        ds = (u1 - u0) / rings
+        u = u0 + ds * (np.arange(rings) + 0.5)
+        pts, rots = _pipe_frames(env, u)
+        kappa = (
+            np.abs(np.asarray([env.pipe.curvature(float(s)) for s in u]))
+            if hasattr(env.pipe, "curvature")
+            else np.zeros(rings)
+        )
+        ri, tw = env.pipe_inner_radius, env.pipe_wall_thickness
+        m = env.pipe_pieces
+        half_t = (ri + tw) * math.tan(math.pi / m)
+        for s in range(rings):
+            # Boxes on the outside of a bend must reach their neighbours: lengthen by kappa r.
+            half_len = 0.5 * ds * (1.0 + kappa[s] * (ri + tw)) + 0.0005
+            for p in range(m):
+                phi = 2.0 * math.pi * p / m
+                radial = rots[s] @ np.array([math.cos(phi), math.sin(phi), 0.0])
+                tang = rots[s] @ np.array([-math.sin(phi), math.cos(phi), 0.0])
+                rot = np.column_stack([radial, tang, rots[s][:, 2]])
+                centre = pts[s] + (ri + 0.5 * tw) * radial
+                _add_box(
+                    pipe,
+                    collision,
+                    f"pipe_{s}_{p}",
+                    centre,
+                    rot,
+                    [0.5 * tw, half_t, half_len],
+                    fr,
+                    [0.5, 0.6, 0.7, 0.5],
+                )
+        _add_mesh(spec, "nesf_pipe", pipe_mesh(env))
+        pipe.add_geom(
+            visual,
+            name="nesf_pipe_visual",
+            type=mujoco.mjtGeom.mjGEOM_MESH,
+            meshname="nesf_pipe",
+            rgba=[0.55, 0.75, 0.9, 0.35],
+        )
+
+    if env.obstacles:
+        obs = root.add_body(name="nesf_obstacles")
+        from scipy.spatial.transform import Rotation
+
+        for i, ob in enumerate(env.obstacles):
+            rot = Rotation.from_euler("XYZ", ob.euler).as_matrix()
+            _add_box(
+                obs,
+                collision,
+                f"obstacle_{i}",
+                np.asarray(ob.center),
+                rot,
+                ob.half_size,
+                fr,
+                [0.8, 0.4, 0.3, 1.0],
+            )
+            obs.add_geom(
+                visual,
+                name=f"obstacle_{i}_visual",
+                type=mujoco.mjtGeom.mjGEOM_BOX,
+                size=list(ob.half_size),
+                pos=list(ob.center),
+                quat=[float(v) for v in quat_from_matrix(rot)],
+                rgba=[0.8, 0.4, 0.3, 1.0],
+            )
+    set_numeric(
+        spec,
+        "softsim_nesf",
+        [env.hole_diameter, env.wall_thickness, float(env.n_hole_pieces), env.hole_contact_radius],
+    )
+    return root
+
+
+def environment_spec(
+    environment: EnvironmentDesign | None = None,
+    *,
+    timestep: float | None = None,
+    integrator: str | None = None,
+) -> mujoco.MjSpec:
+    """A spec holding the NESF alone, its hole frame at the world origin (site ``hole``)."""
+    env = EnvironmentDesign() if environment is None else environment
+    if not isinstance(env, EnvironmentDesign):
+        raise InputError(f"environment: expected a softsim.mjcf.EnvironmentDesign, got {env!r}")
+    spec = mujoco.MjSpec()
+    spec.modelname = "softsim_nesf"
+    set_options(spec, timestep, integrator)
+    lo, hi = env.enclosure_bounds
+    spec.stat.center = [float(v) for v in 0.5 * (lo + hi)]
+    spec.stat.extent = float(np.linalg.norm(hi - lo))
+    build_environment(spec, spec.worldbody, env)
+    return spec

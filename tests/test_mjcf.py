@@ -1,0 +1,325 @@
+"""Generated models: structure, geometry against the kinematics, stepping, the hole, model files."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from softsim.cli import main as cli_main
+from softsim.commands.model import write_models
+from softsim.design import ArmDesign
+from softsim.errors import InputError
+from softsim.kinematics import chord_tendon_dl, vertebra_frames
+from softsim.mjcf import (
+    EnvironmentDesign,
+    Obstacle,
+    arm_metadata,
+    arm_spec,
+    environment_spec,
+    hole_pose,
+    joint_qpos_for_config,
+    scene_spec,
+    world_to_hole,
+)
+from softsim.mjcf.arm import straight_tendon_lengths
+from softsim.paths import arc, join, straight
+
+MODELS = Path(__file__).resolve().parents[1] / "models"
+
+
+def test_arm_has_the_named_parts() -> None:
+    design = ArmDesign()
+    model = arm_spec(design).compile()
+    n, k, big_n = design.n_segments, design.tendons_per_segment, design.vertebrae_per_segment
+    for i in range(1, n + 1):
+        for v in range(1, big_n + 1):
+            assert model.body(f"disc_s{i}_{v}").id > 0
+        for j in range(k):
+            name = f"tendon_s{i}_{j}"
+            assert model.tendon(name).id >= 0
+            assert model.actuator(name).id >= 0
+            assert model.sensor(f"{name}_length").type == mujoco.mjtSensor.mjSENS_TENDONPOS
+            assert model.sensor(f"{name}_force").type == mujoco.mjtSensor.mjSENS_ACTUATORFRC
+    assert model.joint("insertion").type == mujoco.mjtJoint.mjJNT_SLIDE
+    assert np.allclose(model.jnt_range[model.joint("insertion").id], [0.0, design.total_length])
+    assert model.actuator("insertion").trntype == mujoco.mjtTrn.mjTRN_JOINT
+    assert model.site("tip").id >= 0 and model.site("base").id >= 0
+    assert model.camera("tip").id >= 0
+    # 3 hinges per joint, N m joints per segment, plus the slide.
+    assert model.nv == 3 * n * big_n * design.links_per_vertebra + 1
+    # Tendon (i, j) runs through the base disc and every disc up to segment i's last.
+    for i in range(1, n + 1):
+        tid = model.tendon(f"tendon_s{i}_0").id
+        assert model.tendon_num[tid] == i * big_n + 1
+    # Visual discs do not collide; sleeves do (against the environment's masks only).
+    disc_geom = model.geom("disc_s1_1_visual")
+    assert disc_geom.contype == 0 and disc_geom.conaffinity == 0 and disc_geom.group == 2
+    sleeve = model.geom("disc_s1_1_sleeve")
+    assert sleeve.group == 3 and sleeve.size[0] == pytest.approx(design.outer_radius)
+
+
+def test_mass_and_stiffness_follow_the_design() -> None:
+    design = ArmDesign()
+    model = arm_spec(design).compile()
+    base = model.body("base").id
+    arm_mass = model.body_subtreemass[model.body("disc_s1_1").id]
+    expected = (
+        design.backbone.mass_per_length * (design.total_length - 0.5 * design.vertebra_spacing[0])
+        + design.disc_mass * design.n_segments * design.vertebrae_per_segment
+    )
+    assert arm_mass == pytest.approx(expected, rel=1e-9)
+    assert base > 0
+    h = design.vertebra_spacing[0] / design.links_per_vertebra
+    jx = model.joint("s2_j3_x")
+    jz = model.joint("s2_j3_z")
+    assert model.jnt_stiffness[jx.id] == pytest.approx(design.bending_stiffness / h)
+    assert model.jnt_stiffness[jz.id] == pytest.approx(design.torsional_stiffness / h)
+
+
+def test_torsion_off_is_recorded() -> None:
+    spec = arm_spec(torsion=False)
+    model = spec.compile()
+    assert model.names[: len("softsim_arm_notorsion")].decode() == "softsim_arm_notorsion"
+    meta = arm_metadata(model)
+    assert meta.torsion is False
+    assert not any(name.endswith("_z") for name in meta.joint_names)
+    with pytest.raises(KeyError):
+        model.joint("s1_j1_z")
+    assert arm_metadata(arm_spec(torsion=True).compile()).torsion is True
+
+
+@pytest.mark.parametrize(
+    "design",
+    [
+        ArmDesign(),
+        ArmDesign(segment_lengths=(0.2, 0.3), vertebrae_per_segment=6, links_per_vertebra=2),
+        ArmDesign(tendons_per_segment=3, vertebrae_per_segment=5, links_per_vertebra=3),
+    ],
+)
+def test_model_tendons_and_discs_match_the_chord_map(design: ArmDesign) -> None:
+    """ten_length of the model equals kinematics.chord_tendon_dl in the discrete configuration."""
+    model = arm_spec(design).compile()
+    data = mujoco.MjData(model)
+    rng = np.random.default_rng(4)
+    l0 = straight_tendon_lengths(design)
+    for _ in range(5):
+        config = np.column_stack(
+            [
+                rng.uniform(0.0, design.theta_max, design.n_segments),
+                rng.uniform(-math.pi, math.pi, design.n_segments),
+            ]
+        )
+        mujoco.mj_resetData(model, data)
+        for name, angle in joint_qpos_for_config(model, design, config).items():
+            data.qpos[model.jnt_qposadr[model.joint(name).id]] = angle
+        mujoco.mj_kinematics(model, data)
+        mujoco.mj_tendon(model, data)
+        dl_model = data.ten_length.reshape(design.n_segments, -1) - l0
+        assert np.allclose(dl_model, chord_tendon_dl(config, design), atol=1e-9, rtol=0.0)
+        frames = vertebra_frames(config, design)
+        names = ["base"] + [
+            f"disc_s{i}_{v}"
+            for i in range(1, design.n_segments + 1)
+            for v in range(1, design.vertebrae_per_segment + 1)
+        ]
+        for frame, name in zip(frames, names, strict=True):
+            b = model.body(name).id
+            assert np.allclose(data.xpos[b], frame[:3, 3], atol=1e-9)
+            assert np.allclose(data.xmat[b].reshape(3, 3), frame[:3, :3], atol=1e-9)
+
+
+def test_tension_mode_sign_convention() -> None:
+    model = arm_spec(actuator="tension").compile()
+    data = mujoco.MjData(model)
+    aid = model.actuator("tendon_s1_0").id
+    assert np.allclose(model.actuator_ctrlrange[aid], [0.0, ArmDesign().max_tension])
+    data.ctrl[aid] = 12.0
+    mujoco.mj_forward(model, data)
+    assert data.actuator_force[aid] == pytest.approx(-12.0)
+    assert data.sensor("tendon_s1_0_force").data[0] == pytest.approx(-12.0)
+
+
+def _step_randomly(model: mujoco.MjModel, seconds: float, seed: int) -> mujoco.MjData:
+    data = mujoco.MjData(model)
+    if model.nkey:
+        mujoco.mj_resetDataKeyframe(model, data, 0)
+    rng = np.random.default_rng(seed)
+    lo, hi = model.actuator_ctrlrange[:, 0], model.actuator_ctrlrange[:, 1]
+    ins = model.actuator("insertion").id
+    hold = max(1, round(0.25 / model.opt.timestep))
+    for step in range(round(seconds / model.opt.timestep)):
+        if step % hold == 0:
+            data.ctrl[:] = rng.uniform(lo, hi)
+            data.ctrl[ins] = rng.uniform(0.0, 0.3)
+        mujoco.mj_step(model, data)
+    return data
+
+
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda: mujoco.MjModel.from_xml_path(str(MODELS / "scene.xml")),
+        lambda: mujoco.MjModel.from_xml_path(str(MODELS / "arm.xml")),
+        lambda: scene_spec(placement="horizontal", actuator="tension").compile(),
+        lambda: scene_spec(
+            environment=EnvironmentDesign(
+                pipe=None, obstacles=(Obstacle((0.0, 0.04, 0.2), (0.1, 0.01, 0.05)),)
+            ),
+            torsion=False,
+        ).compile(),
+    ],
+    ids=["scene.xml", "arm.xml", "horizontal-tension", "obstacle-notorsion"],
+)
+def test_scenes_step_under_random_pull_only_commands(make) -> None:
+    model = make()
+    data = _step_randomly(model, 5.0, seed=7)
+    assert all(w.number == 0 for w in data.warning), [w.number for w in data.warning]
+    assert np.all(np.isfinite(data.qpos)) and np.all(np.isfinite(data.qvel))
+    # Pull-only: no tendon actuator ever pushes.
+    tendon = model.actuator_trntype == mujoco.mjtTrn.mjTRN_TENDON
+    assert np.all(data.actuator_force[tendon] <= 1e-9)
+
+
+def test_rays_find_the_hole_open_inside_and_the_wall_outside() -> None:
+    env = EnvironmentDesign()
+    model = environment_spec(env).compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    r = env.hole_radius
+    start_z = -0.05
+    geomid = np.zeros(1, dtype=np.int32)
+
+    def ray(x: float, y: float, group: int) -> float:
+        groups = np.zeros(6, dtype=np.uint8)
+        groups[group] = 1
+        return mujoco.mj_ray(
+            model,
+            data,
+            np.array([x, y, start_z]),
+            np.array([0.0, 0.0, 1.0]),
+            groups,
+            1,
+            -1,
+            geomid,
+        )
+
+    wall_back = -start_z + env.wall_thickness
+    # Angles offset from the mesh's vertex rays (a ray exactly along a triangle edge can slip by).
+    for ang in np.linspace(0.0, 2.0 * math.pi, 181) + 0.0123:
+        c, s = math.cos(ang), math.sin(ang)
+        for rho in (0.0, 0.5 * r, r - 1e-5):
+            dist = ray(rho * c, rho * s, 3)
+            assert dist < 0.0 or dist > wall_back, (ang, rho, dist)
+        for rho in (r + env.hole_tolerance, r + 0.002, 0.08):
+            assert ray(rho * c, rho * s, 3) == pytest.approx(-start_z, abs=1e-9), (ang, rho)
+        # The visual mesh shows the true circle.
+        assert (
+            ray((r - 2e-5) * c, (r - 2e-5) * s, 2) < 0.0
+            or ray((r - 2e-5) * c, (r - 2e-5) * s, 2) > wall_back
+        )
+        assert ray((r + 1e-4) * c, (r + 1e-4) * s, 2) == pytest.approx(-start_z, abs=1e-9)
+
+
+def test_pipe_boxes_surround_the_centre_line() -> None:
+    env = EnvironmentDesign(pipe=join(straight(0.1), arc(0.3, 1.0, bend_plane=0.7)))
+    model = environment_spec(env).compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    geomid = np.zeros(1, dtype=np.int32)
+    groups = np.array([0, 0, 0, 1, 0, 0], dtype=np.uint8)
+    ri = env.pipe_inner_radius
+    r_max = ri / math.cos(math.pi / env.pipe_pieces)
+    for u in np.linspace(0.02, env.pipe.length - 0.02, 12):
+        frame = env.pipe.frame(float(u))
+        for ang in np.linspace(0.0, 2.0 * math.pi, 37):
+            d = frame[:3, :3] @ np.array([math.cos(ang), math.sin(ang), 0.0])
+            dist = mujoco.mj_ray(model, data, frame[:3, 3], d, groups, 1, -1, geomid)
+            assert ri - 2e-4 <= dist <= r_max + 1e-4, (u, ang, dist)
+
+
+def test_scene_puts_the_tip_at_the_hole_at_zero_insertion() -> None:
+    design = ArmDesign()
+    for placement, gravity in (("vertical", [0.0, 0.0, 9.81]), ("horizontal", [0.0, -9.81, 0.0])):
+        model = scene_spec(design, placement=placement).compile()
+        data = mujoco.MjData(model)
+        mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
+        mujoco.mj_forward(model, data)
+        pose = hole_pose(model)
+        assert np.allclose(pose, hole_pose(model, data), atol=1e-12)
+        assert np.allclose(world_to_hole(data.site("tip").xpos, pose), 0.0, atol=1e-9)
+        assert np.allclose(model.opt.gravity @ pose[:3, :3], gravity, atol=1e-12)
+        data.qpos[model.jnt_qposadr[model.joint("insertion").id]] = 0.2
+        mujoco.mj_forward(model, data)
+        assert np.allclose(world_to_hole(data.site("tip").xpos, pose), [0, 0, 0.2], atol=1e-9)
+        base = world_to_hole(data.site("base").xpos, pose)
+        assert np.allclose(base, [0.0, 0.0, 0.2 - design.total_length], atol=1e-9)
+        for cam in ("overview", "side", "axial", "tip"):
+            assert model.camera(cam).id >= 0
+
+
+def test_custom_insertion_frame_is_honoured() -> None:
+    frame = np.eye(4)
+    frame[:3, 3] = [0.3, -0.2, 1.5]
+    model = scene_spec(insertion_frame=frame).compile()
+    assert np.allclose(hole_pose(model), frame, atol=1e-12)
+    with pytest.raises(InputError, match="insertion_frame"):
+        scene_spec(insertion_frame=np.zeros((4, 4)))
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "field"),
+    [
+        ({"hole_diameter": -0.03}, "hole_diameter"),
+        ({"hole_pieces": 10}, "hole_pieces"),
+        ({"pipe_inner_radius": 0.01}, "pipe_inner_radius"),
+        ({"pipe_pieces": 3}, "pipe_pieces"),
+        ({"enclosure_size": (0.01, 0.2, 0.3)}, "enclosure_size"),
+        ({"pipe": "straight"}, "pipe"),
+        ({"obstacles": (1,)}, "obstacles"),
+    ],
+)
+def test_environment_design_errors_name_the_field(kwargs: dict, field: str) -> None:
+    with pytest.raises(InputError, match=field):
+        EnvironmentDesign(**kwargs)
+
+
+def test_arm_spec_errors_name_the_field() -> None:
+    with pytest.raises(InputError, match="actuator"):
+        arm_spec(actuator="voltage")
+    with pytest.raises(InputError, match="tendon_kp"):
+        arm_spec(tendon_kp=-1.0)
+    with pytest.raises(InputError, match="timestep"):
+        arm_spec(timestep=0.0)
+    with pytest.raises(InputError, match="integrator"):
+        arm_spec(integrator="leapfrog")
+
+
+def test_committed_models_equal_a_fresh_generation(tmp_path: Path) -> None:
+    files = write_models(tmp_path)
+    names = sorted(str(p.relative_to(tmp_path)) for p in files)
+    assert names == [
+        "arm.xml",
+        "meshes/nesf_pipe.stl",
+        "meshes/nesf_wall.stl",
+        "nesf.xml",
+        "scene.xml",
+    ]
+    for rel in names:
+        assert (MODELS / rel).read_bytes() == (tmp_path / rel).read_bytes(), rel
+    for rel in ("arm.xml", "nesf.xml", "scene.xml"):
+        model = mujoco.MjModel.from_xml_path(str(MODELS / rel))
+        assert model.nbody > 1
+    scene = mujoco.MjModel.from_xml_path(str(MODELS / "scene.xml"))
+    assert scene.key("home").id == 0 and scene.site("hole").id >= 0
+
+
+def test_model_command_writes_the_files(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    assert cli_main(["model", "-o", str(tmp_path / "out")]) == 0
+    assert (tmp_path / "out" / "scene.xml").is_file()
+    assert "scene.xml" in capsys.readouterr().out
+    (tmp_path / "file").write_text("x")
+    assert cli_main(["model", "-o", str(tmp_path / "file")]) == 2
