@@ -301,7 +301,7 @@ def _newton(
         if not np.all(np.isfinite(step)):
             break
         lam = 1.0
-        for _ in range(30):
+        for _ in range(12):
             xn = x + lam * step
             rn, jn = fun(xn)
             nn = float(np.max(np.abs(rn)))

@@ -23,7 +23,7 @@ from __future__ import annotations
 import itertools
 import math
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Any, ClassVar
@@ -739,7 +739,7 @@ def _newton_single(
             break
         lam = 1.0
         accepted = False
-        for _ in range(20):
+        for _ in range(10):
             xt = [a - lam * b for a, b in zip(x, step, strict=True)]
             if _valid_single(xt):
                 ft, jt, ht = _system_single(xt, rho, z, lengths, extra, quad)
@@ -767,7 +767,7 @@ def _fit_planar(p: np.ndarray, design: ArmDesign, post: Posture, warm: _Fit | No
         x0 = _planar_guess(
             math.atan2(rho, p[2]), np.asarray(lengths), post.extra, post.branch
         ).tolist()
-    x, h, norm, iters = _newton_single(x0, rho, float(p[2]), list(lengths), post.extra, 25)
+    x, h, norm, iters = _newton_single(x0, rho, float(p[2]), list(lengths), post.extra, 16)
     if not norm <= 1e-12:
         return None
     bb = Backbone("P", (x[0], x[1], *post.extra), b0, 0.0, x[2])
@@ -785,8 +785,13 @@ def _fit_planar(p: np.ndarray, design: ArmDesign, post: Posture, warm: _Fit | No
     return _Fit(bb, config, node_s, "planar_newton", iters, np.array(x), tip)
 
 
-def _fit_nested(p: np.ndarray, design: ArmDesign, post: Posture, warm: _Fit | None) -> _Fit:
-    """SPEC 5.3 literally: tip solve -> backbone -> 1-C, secant on G(L_b) = s_n - L_b."""
+def _fit_nested(
+    p: np.ndarray, design: ArmDesign, post: Posture, warm: _Fit | None, scan: bool = True
+) -> _Fit:
+    """SPEC 5.3 literally: tip solve -> backbone -> 1-C, secant on G(L_b) = s_n - L_b.
+
+    ``scan=False`` skips the 25-length scan when the secant fails (used for fallback postures).
+    """
     lengths = design.segment_lengths
     total = design.total_length
     state: dict[str, Any] = {"guess": None, "evals": 0}
@@ -823,6 +828,10 @@ def _fit_nested(p: np.ndarray, design: ArmDesign, post: Posture, warm: _Fit | No
             return finish(g1, bb, fit, "nested")
     except (_AttemptError, BackboneError):
         pass
+    if not scan:
+        raise _AttemptError(
+            "tip closure: the secant iteration on L_b did not converge", "no_backbone"
+        )
     return _closure_scan(p, design, evaluate, finish)
 
 
@@ -887,9 +896,12 @@ def _attempt(
     design: ArmDesign,
     post: Posture,
     warm: _Fit | None = None,
-    nested: bool = True,
+    nested: bool | str = True,
 ) -> _Fit:
-    """One posture: fast planar Newton where it applies, else (or if it fails) the nested path."""
+    """One posture: fast planar Newton where it applies, else (or if it fails) the nested path.
+
+    ``nested``: True = nested path with the closure scan, "secant" = without it, False = none.
+    """
     fit = None
     if _fast_applies(post):
         fit = _fit_planar(p, design, post, warm)
@@ -899,7 +911,7 @@ def _attempt(
             )
     if fit is None:
         try:
-            fit = _fit_nested(p, design, post, warm)
+            fit = _fit_nested(p, design, post, warm, scan=nested != "secant")
         except BackboneError as exc:
             raise _AttemptError(str(exc), "no_backbone") from None
     _check_theta(fit, design, post.label())
@@ -1069,18 +1081,40 @@ class IKSolution:
         return out
 
 
+_DESIGNS: dict[int, tuple[ArmDesign, np.ndarray, np.ndarray, int | None]] = {}
+
+
+def _tendon_maps(config: np.ndarray, design: ArmDesign) -> tuple[np.ndarray, np.ndarray]:
+    """Tendon and motor displacements (SPEC 3.2-3.3) with the design's hole directions cached:
+    the same formula as :func:`softsim.kinematics.tendon_dl`, without re-deriving the layout on
+    every call (that costs a fifth of a fast IK solve)."""
+    entry = _DESIGNS.get(id(design))
+    if entry is None or entry[0] is not design:
+        a = design.angles
+        half = design.tendons_per_segment // 2 if design.antagonistic_pairs else None
+        entry = (design, -design.pitch_radius * np.cos(a), -design.pitch_radius * np.sin(a), half)
+        _DESIGNS[id(design)] = entry
+    _, c, s, half = entry
+    th = config[:, 0]
+    ph = config[:, 1]
+    wx = np.cumsum(th * np.cos(ph))
+    wy = np.cumsum(th * np.sin(ph))
+    dl = c * wx[:, None] + s * wy[:, None]
+    return dl, (dl[:, :half].copy() if half is not None else dl.copy())
+
+
 def _build(p: np.ndarray, design: ArmDesign, fit: _Fit, post: Posture, label: str) -> IKSolution:
     tip = kin.tip_position(fit.config, design.lengths) if fit.tip is None else fit.tip
     err = float(np.linalg.norm(tip - p))
     if not err <= ACCEPT_TIP:
         raise _AttemptError(f"tip error {err:.3g} m after the fit", "no_backbone")
-    dl = kin.tendon_dl(fit.config, design)
+    dl, motor = _tendon_maps(fit.config, design)
     sol = IKSolution(
         p,
         design,
         fit.config,
         dl,
-        kin.motor_dl(dl, design),
+        motor,
         fit.backbone,
         fit.node_s,
         tip,
@@ -1099,7 +1133,7 @@ def _build(p: np.ndarray, design: ArmDesign, fit: _Fit, post: Posture, label: st
 
 def _candidates(
     post: Posture, opts: _Options, gamma: float = 1.0
-) -> list[tuple[str, Posture, str, bool]]:
+) -> Iterator[tuple[str, Posture, str, bool | str]]:
     """The postures tried in order: (label, posture, continuation group, nested allowed).
 
     Primary first (fast Newton only, when it applies and fallbacks are on); then, for knobs the
@@ -1112,9 +1146,9 @@ def _candidates(
     path had failed).
     """
     fast = _fast_applies(post)
-    out = [("primary", post, "primary", not (fast and opts.fallback))]
+    yield ("primary", post, "primary", not (fast and opts.fallback))
     if not opts.fallback:
-        return out
+        return
     ex = opts.explicit
     rest = post.extra[1:]
     if post.mode_set == "P" and "a3" not in ex:
@@ -1123,32 +1157,29 @@ def _candidates(
             for v in (0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0):
                 a3 = float(f"{sg * v * scale:.4g}")
                 cand = replace_posture(post, extra=(a3, *rest))
-                out.append((f"posture:a3={a3:g}", cand, f"a3{sg:+g}", False))
+                yield ((f"posture:a3={a3:g}", cand, f"a3{sg:+g}", False))
     if fast:
-        out.append(("nested", post, "primary", True))
+        yield (("nested", post, "primary", True))
     if post.mode_set == "P" and "branch" not in ex:
-        out += [
-            (f"branch={k}", replace_posture(post, branch=k), f"branch{k}", False)
-            for k in (1, 2)
-            if k != post.branch
-        ]
+        for k in (1, 2):
+            if k != post.branch:
+                yield (f"branch={k}", replace_posture(post, branch=k), f"branch{k}", False)
     if post.mode_set == "P" and "a3" not in ex:
         if "branch" not in ex:
             for a3 in (-3.0, 3.0):
                 cand = replace_posture(post, extra=(a3, *rest), branch=2)
-                out.append((f"posture:a3={a3:g},branch=2", cand, f"b2a3{a3:g}", False))
+                yield ((f"posture:a3={a3:g},branch=2", cand, f"b2a3{a3:g}", False))
     if post.mode_set == "P" and "a4" not in ex and "a3" not in ex:
         for a4 in (-2.0, 2.0):
             cand = replace_posture(post, extra=(post.extra[0] if post.extra else 0.0, a4))
-            out.append((f"posture:a4={a4:g}", cand, f"a4{a4:g}", False))
+            yield ((f"posture:a4={a4:g}", cand, f"a4{a4:g}", False))
     if "b1" not in ex:
         for v in (0.5, -0.5, 1.0, -1.0):
-            out.append((f"posture:b1={v:g}", replace_posture(post, b1=v), f"b1{v:g}", True))
+            yield ((f"posture:b1={v:g}", replace_posture(post, b1=v), f"b1{v:g}", "secant"))
     if "mode_set" not in ex and post.mode_set == "P":
         for sg in (1, -1):
             label = f"mode_set:CB{'+' if sg > 0 else '-'}"
-            out.append((label, Posture("CB", post.b1, (), sg, 0, post.roots), label, True))
-    return out
+            yield ((label, Posture("CB", post.b1, (), sg, 0, post.roots), label, "secant"))
 
 
 def replace_posture(post: Posture, **changes: Any) -> Posture:
@@ -1603,4 +1634,126 @@ def solve_path(
         float(jumps.max()) if jumps.size else 0.0,
         [s.fallback for s in sols],
         sols,
+    )
+
+
+# --------------------------------------------------------------------------- batch
+
+
+@dataclass
+class IKBatch:
+    """IK of many independent targets (:func:`solve_batch`); rows that failed hold NaN.
+
+    Attributes:
+        targets: (N, 3) (m). config: (N, n, 2) (rad). tendon_dl: (N, n, k) (m).
+        motor_dl: (N, n, k/2) (m). L_b: (N,) (m). coefficients: (N, 3) (a1, a2, b0) (rad).
+        node_s: (N, n) (m). tip: (N, 3) FK tips (m). tip_error: (N,) (m).
+        ok: (N,) solved rows. fallback: per row the path taken (None where it failed).
+        errors: per row the UnreachableError/InputError message (None where solved).
+        solve_time_s: wall time of the whole call (s).
+    """
+
+    targets: np.ndarray
+    config: np.ndarray
+    tendon_dl: np.ndarray
+    motor_dl: np.ndarray
+    L_b: np.ndarray
+    coefficients: np.ndarray
+    node_s: np.ndarray
+    tip: np.ndarray
+    tip_error: np.ndarray
+    ok: np.ndarray
+    fallback: list[str | None]
+    errors: list[str | None]
+    solve_time_s: float
+
+
+def solve_batch(
+    targets: np.ndarray | Sequence[Sequence[float]],
+    design: ArmDesign | None = None,
+    **posture: Any,
+) -> IKBatch:
+    """Solve many independent targets at once (same posture for all).
+
+    For planar set-P postures every target's fused Newton system is solved in one vectorised
+    loop (a batched 5x5 solve per iteration); targets that do not converge or break theta_max
+    go through :func:`solve`'s fallbacks one by one. An unreachable target does not stop the
+    batch: its row is NaN and ``errors`` says why.
+    """
+    t0 = time.perf_counter()
+    try:
+        pts = np.asarray(targets, float)
+    except (TypeError, ValueError):
+        raise InputError("targets: expected an (N, 3) array of points in m") from None
+    if pts.ndim != 2 or pts.shape[1] != 3:
+        raise InputError(f"targets: expected shape (N, 3), got {pts.shape}")
+    design = DEFAULT_DESIGN if design is None else design
+    post, opts = parse_posture(posture)
+    if opts.optimise:
+        raise InputError("optimise: not supported by solve_batch; use solve per target")
+    n_pts, n = len(pts), design.n_segments
+    k, km = design.tendons_per_segment, design.n_motors // n
+    config = np.full((n_pts, n, 2), np.nan)
+    lb = np.full(n_pts, np.nan)
+    coef = np.full((n_pts, 3), np.nan)
+    node_s = np.full((n_pts, n), np.nan)
+    fallback: list[str | None] = [None] * n_pts
+    errors: list[str | None] = [None] * n_pts
+    lengths = design.lengths
+    finite = np.all(np.isfinite(pts), axis=1)
+    rho = np.hypot(pts[:, 0], pts[:, 1])
+    dist = np.linalg.norm(pts, axis=1)
+    near_straight = np.linalg.norm(pts - [0.0, 0.0, design.total_length], axis=1) <= STRAIGHT_TOL
+    fast_rows = np.flatnonzero(
+        finite & (dist < design.total_length) & ~near_straight
+        if _fast_applies(post)
+        else np.zeros(n_pts, bool)
+    )
+    if fast_rows.size:
+        gamma = np.arctan2(rho[fast_rows], pts[fast_rows, 2])
+        x0 = np.stack([_planar_guess(g, lengths, post.extra, post.branch) for g in gamma])
+        x, h, norm, _ = _planar_newton(x0, rho[fast_rows], pts[fast_rows, 2], lengths, post.extra)
+        good = (norm <= 1e-12) & np.all(2.0 * np.abs(h) <= design.theta_max + THETA_SLACK, axis=1)
+        rows = fast_rows[good]
+        b0 = np.where(rho[rows] > 0.0, np.arctan2(pts[rows, 1], pts[rows, 0]), 0.0)
+        theta = 2.0 * np.abs(h[good])
+        phi = np.where(h[good] >= 0.0, b0[:, None], b0[:, None] + np.pi)
+        phi = np.where(theta > 0.0, np.pi - np.mod(np.pi - phi, 2.0 * np.pi), 0.0)
+        config[rows] = np.stack([theta, phi], axis=-1)
+        lb[rows] = x[good, 2]
+        coef[rows] = np.column_stack([x[good, 0], x[good, 1], b0])
+        node_s[rows] = np.column_stack([x[good, 3:], np.ones(rows.size)]) * x[good, 2:3]
+        for r in rows:
+            fallback[r] = "primary"
+    for r in np.flatnonzero(np.array([f is None for f in fallback])):
+        try:
+            p = check_target(pts[r])
+            check_reach(p, design)
+            sol = _solve_core(p, design, post, opts)
+        except (UnreachableError, InputError) as exc:
+            errors[r] = str(exc)
+            continue
+        config[r], lb[r], coef[r], node_s[r] = sol.config, sol.L_b, sol.coefficients, sol.node_s
+        fallback[r] = sol.fallback
+    tip = kin.tip_position(config, lengths)
+    err = np.linalg.norm(tip - pts, axis=1)
+    ok = np.isfinite(err) & (err <= ACCEPT_TIP)
+    for r in np.flatnonzero(~ok & np.array([e is None for e in errors])):
+        errors[r] = f"tip error {err[r]:.3g} m after the fit"
+        fallback[r] = None
+    dl = kin.tendon_dl(config, design)
+    return IKBatch(
+        pts,
+        config,
+        dl,
+        kin.motor_dl(dl, design).reshape(n_pts, n, km if design.antagonistic_pairs else k),
+        lb,
+        coef,
+        node_s,
+        tip,
+        err,
+        ok,
+        fallback,
+        errors,
+        time.perf_counter() - t0,
     )

@@ -80,6 +80,7 @@ def test_spec_8_4(row):
     np.testing.assert_allclose(sol.midpoint_error / MM, mid, atol=6e-4)
     np.testing.assert_allclose(sol.tendon_dl / MM, dl, atol=6e-4)
     np.testing.assert_allclose(sol.motor_dl, sol.tendon_dl[:, :2], atol=0)
+    np.testing.assert_allclose(sol.tendon_dl, kin.tendon_dl(sol.config, DESIGN), atol=1e-15)
     # Independent of the IK: the lead's inverse tendon map returns the configuration.
     np.testing.assert_allclose(
         kin.config_from_tendon_dl(sol.tendon_dl, DESIGN), sol.config, atol=1e-12
@@ -398,3 +399,29 @@ def test_bad_posture(posture, pattern):
 def test_bad_design():
     with pytest.raises(InputError, match="design"):
         ik.solve((0.4, 0.3, 0.4), design="big arm")
+
+
+def test_batch_matches_single_solves():
+    rng = np.random.default_rng(7)
+    q = np.stack(
+        [rng.uniform(0, DESIGN.theta_max, (40, 3)), rng.uniform(-np.pi, np.pi, (40, 3))], -1
+    )
+    targets = np.concatenate(
+        [kin.tip_position(q, DESIGN.lengths), [(0.4, 0.3, 0.4), (1.0, 1.0, 1.0), (0.0, 0.0, 0.75)]]
+    )
+    batch = ik.solve_batch(targets)
+    assert batch.config.shape == (43, 3, 2) and batch.tendon_dl.shape == (43, 3, 4)
+    assert not batch.ok[41] and "beyond" in batch.errors[41]
+    np.testing.assert_allclose(np.degrees(batch.config[40, :, 0]), SPEC_8_4[0][3], atol=1e-3)
+    for r, target in enumerate(targets):
+        try:
+            sol = ik.solve(target)
+        except ik.UnreachableError as exc:
+            assert not batch.ok[r] and batch.errors[r] == str(exc)
+            continue
+        assert batch.ok[r] and batch.fallback[r] == sol.fallback
+        np.testing.assert_allclose(batch.config[r], sol.config, atol=1e-9)
+        np.testing.assert_allclose(batch.tendon_dl[r], sol.tendon_dl, atol=1e-12)
+        assert batch.tip_error[r] < 1e-9
+    with pytest.raises(InputError, match="targets"):
+        ik.solve_batch([1.0, 2.0])
