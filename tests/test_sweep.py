@@ -1,0 +1,295 @@
+"""Sweeps: cross products, the combined table against the reports, resume, failures, bad keys,
+the physics perturbations, and the Ray executor."""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from softsim import sweep as sw
+from softsim.cli import main
+from softsim.design import ArmDesign
+from softsim.errors import InputError
+
+TINY = """\
+description = "a shortened scenario for the sweep tests"
+[arm]
+vertebrae_per_segment = 3
+[plan]
+kind = "targets"
+targets = [[0.3, 0.2, 0.55]]
+move_time = 0.2
+settle_time = 0.2
+start_hold = 0.0
+"""
+
+
+@pytest.fixture()
+def tiny(tmp_path: Path) -> Path:
+    path = tmp_path / "tiny.toml"
+    path.write_text(TINY)
+    return path
+
+
+def _csv(path: Path) -> list[dict[str, str]]:
+    with path.open() as fh:
+        return list(csv.DictReader(fh))
+
+
+def _as_cell(value: object) -> str:
+    if value is None:
+        return ""
+    if isinstance(value, list | dict):
+        return json.dumps(value, separators=(",", ":"))
+    return str(value)
+
+
+def _check_table_equals_reports(result: sw.SweepResult) -> None:
+    rows = _csv(result.csv)
+    assert [r["variant"] for r in rows] == [row.variant.name for row in result.rows]
+    for rec in rows:
+        report = json.loads((result.out / rec["variant"] / sw.REPORT).read_text())
+        for key, value in report.items():
+            if key == "sweep_variant":
+                continue
+            assert rec[key] == _as_cell(value), (rec["variant"], key)
+        for key, value in report["sweep_variant"]["params"].items():
+            assert rec[key] == _as_cell(value)
+
+
+def test_parse_values_as_toml() -> None:
+    p = sw.parse_param("arm.vertebrae_per_segment=6,10")
+    assert p == sw.Param("arm.vertebrae_per_segment", (6, 10))
+    assert sw.parse_param("gravity=0,9.81") == sw.Param("physics.gravity", (0, 9.81))
+    assert sw.parse_param("controller=open_loop,closed_loop").values == ("open_loop", "closed_loop")
+    targets = sw.parse_param("plan.targets=[[0.4, 0.3, 0.4]],[[0.4,0.3,0.2]]")
+    assert targets.values == ([[0.4, 0.3, 0.4]], [[0.4, 0.3, 0.2]])
+    assert sw.parse_param('x="a,b",true').values == ("a,b", True)
+    with pytest.raises(InputError, match="KEY=V1"):
+        sw.parse_param("gravity")
+    with pytest.raises(InputError, match="given twice"):
+        sw.parse_param("gravity=0,0")
+    with pytest.raises(InputError, match="not a TOML value"):
+        sw.parse_param("gravity=[1,")
+
+
+def test_set_key_replaces_the_angle_twin() -> None:
+    data = {"arm": {"theta_max_deg": 120}}
+    sw.set_key(data, "arm.theta_max", 1.5)
+    assert data == {"arm": {"theta_max": 1.5}}
+    sw.set_key(data, "arm.backbone.radius", 0.002)
+    assert data["arm"]["backbone"] == {"radius": 0.002}
+    with pytest.raises(InputError, match=r"arm.theta_max is a value"):
+        sw.set_key(data, "arm.theta_max.x", 1)
+
+
+def test_variant_names_are_stable_and_readable() -> None:
+    name = sw.variant_name({"control.controller": "open_loop", "physics.gravity": 9.81})
+    assert name == "control.controller=open_loop__physics.gravity=9.81"
+    long = sw.variant_name({"plan.targets": [[0.123456789] * 3] * 12})
+    assert len(long) == sw.NAME_LIMIT
+    assert long == sw.variant_name({"plan.targets": [[0.123456789] * 3] * 12})
+
+
+def test_tiny_sweep_runs_locally_and_resumes(tiny: Path, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    params = [sw.parse_param("controller=open_loop,closed_loop")]
+    result = sw.run(sw.from_scenario(tiny, params), out, workers=2, progress=False)
+    assert [r.status for r in result.rows] == ["completed", "completed"]
+    assert [r.variant.params["control.controller"] for r in result.rows] == [
+        "open_loop",
+        "closed_loop",
+    ]
+    for row in result.rows:
+        assert row.report["controller"] == row.variant.params["control.controller"]
+    _check_table_equals_reports(result)
+    # the variants' own numbers differ (they are different controllers)
+    assert result.rows[0].report["tip_error_rms_mm"] != result.rows[1].report["tip_error_rms_mm"]
+
+    stamps = {
+        r.variant.name: (out / r.variant.name / sw.REPORT).stat().st_mtime_ns for r in result.rows
+    }
+    again = sw.run(sw.from_scenario(tiny, params), out, workers=2, progress=False)
+    assert len(again.resumed) == 2
+    for r in again.rows:
+        assert (out / r.variant.name / sw.REPORT).stat().st_mtime_ns == stamps[r.variant.name]
+    _check_table_equals_reports(again)
+
+    # a changed fixed value is a different variant: not resumed
+    changed = sw.run(
+        sw.from_scenario(tiny, params, {"plan.settle_time": 0.25}), out, workers=1, progress=False
+    )
+    assert changed.resumed == []
+    forced = sw.run(
+        sw.from_scenario(tiny, params, {"plan.settle_time": 0.25}),
+        out,
+        workers=1,
+        force=True,
+        progress=False,
+    )
+    assert forced.resumed == []
+
+
+def test_a_failed_variant_does_not_stop_the_sweep(tiny: Path, tmp_path: Path) -> None:
+    # 2.0 m is beyond the 0.75 m arm: the plan fails at run time (validation cannot know)
+    params = [sw.parse_param("plan.targets=[[0.3, 0.2, 0.55]],[[2.0, 0.0, 0.0]]")]
+    result = sw.run(sw.from_scenario(tiny, params), tmp_path / "out", workers=2, progress=False)
+    ok, bad = result.rows
+    assert ok.status == "completed"
+    assert bad.status == "failed" and "beyond" in bad.error
+    assert result.failed == [bad]
+    assert (result.out / bad.variant.name / sw.ERROR).is_file()
+    assert not (result.out / bad.variant.name / sw.REPORT).exists()
+    rows = _csv(result.csv)
+    assert rows[1]["status"] == "failed" and "beyond" in rows[1]["error"]
+    assert rows[0]["tip_error_final_mm"] == str(ok.report["tip_error_final_mm"])
+
+
+def test_bad_key_fails_up_front_naming_it(tiny: Path, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    with pytest.raises(InputError, match="no_such_key"):
+        sw.run(sw.from_scenario(tiny, [sw.parse_param("arm.no_such_key=1,2")]), out)
+    with pytest.raises(InputError, match=r"vertebrae_per_segment"):
+        sw.run(sw.from_scenario(tiny, [sw.parse_param("arm.vertebrae_per_segment=3,x")]), out)
+    with pytest.raises(InputError, match=r"perturb\.nothing"):
+        sw.run(sw.from_scenario(tiny, [sw.parse_param("perturb.nothing=1,2")]), out)
+    with pytest.raises(InputError, match=r"perturb\.stiffness_scale"):
+        sw.run(sw.from_scenario(tiny, [sw.parse_param("perturb.stiffness_scale=0,1")]), out)
+    assert not out.exists()
+
+
+def test_cli_sweep_prints_the_table_and_errors_in_one_line(
+    tiny: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "cli"
+    code = main(
+        [
+            "sweep",
+            str(tiny),
+            "--param",
+            "gravity=0,9.81",
+            "--workers",
+            "1",
+            "--out",
+            str(out),
+            "--quiet",
+        ]
+    )
+    text = capsys.readouterr().out
+    assert code == 0
+    assert "physics.gravity" in text and "2 variants (0 resumed, 0 failed)" in text
+    assert len(_csv(out / sw.CSV_NAME)) == 2
+    code = main(["sweep", str(tiny), "--param", "arm.bogus=1", "--out", str(out)])
+    err = capsys.readouterr().err
+    assert code == 2 and "bogus" in err and len(err.strip().splitlines()) == 1
+
+
+def test_sweep_file_grids_are_a_union(tmp_path: Path, tiny: Path) -> None:
+    f = tmp_path / "study.toml"
+    f.write_text(
+        'description = "grids"\nscenario = "tiny.toml"\n[set]\nduration = 0.3\n'
+        '[params]\ncontroller = ["open_loop", "closed_loop"]\n'
+        '[[grid]]\n[[grid]]\n"perturb.tip_payload" = [0.05]\n'
+    )
+    sweep = sw.load_sweep_file(f)
+    names = [v.name for v in sweep.variants()]
+    assert names == [
+        "control.controller=open_loop",
+        "control.controller=closed_loop",
+        "control.controller=open_loop__perturb.tip_payload=0.05",
+        "control.controller=closed_loop__perturb.tip_payload=0.05",
+    ]
+    assert all(v.scenario["run"]["duration"] == 0.3 for v in sweep.variants())
+
+
+def _small_scene() -> object:
+    from softsim.scenario import from_dict
+    from softsim.sim.run import build_scene
+
+    data = {
+        "description": "small",
+        "arm": {"vertebrae_per_segment": 3},
+        "plan": {"kind": "targets", "targets": [[0.3, 0.2, 0.55]]},
+    }
+    return build_scene(from_dict(data))
+
+
+def test_perturbations_change_the_physics_as_stated() -> None:
+    scene = _small_scene()
+    m = scene.model
+    stiff0, damp0 = m.jnt_stiffness.copy(), m.dof_damping.copy()
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    assert d.nf == 0  # the generated arm has no friction anywhere
+    sw.perturb_model(scene, sw.Perturbation(stiffness_scale=1.2, tendon_frictionloss=0.5))
+    hinge = m.jnt_type == mujoco.mjtJoint.mjJNT_HINGE
+    assert np.allclose(m.jnt_stiffness[hinge], 1.2 * stiff0[hinge])
+    assert np.allclose(m.dof_damping[m.jnt_dofadr[hinge]], 1.2 * damp0[m.jnt_dofadr[hinge]])
+    assert np.all(m.tendon_frictionloss[scene.tendons] == 0.5)
+    mujoco.mj_forward(m, d)
+    assert d.nf == len(scene.tendons)  # MuJoCo now adds one dry-friction row per tendon
+
+
+def test_tip_payload_is_a_point_mass_at_the_tip() -> None:
+    """Same mass matrix and gravity forces as a welded point-mass body at the tip site."""
+    from softsim.scenario import from_dict
+    from softsim.sim.run import build_scene
+
+    data = {
+        "description": "small",
+        "arm": {"vertebrae_per_segment": 3},
+        "plan": {"kind": "targets", "targets": [[0.3, 0.2, 0.55]]},
+    }
+    scenario = from_dict(data)
+    scene = build_scene(scenario)
+    sw.perturb_model(scene, sw.Perturbation(tip_payload=0.2))
+
+    from softsim.mjcf import scene_spec
+
+    spec = scene_spec(scenario.arm, scenario.environment)
+    spec.delete(spec.actuator("insertion"))
+    spec.delete(spec.joint("insertion"))
+    for key in list(spec.keys):
+        spec.delete(key)
+    tip = next(s for s in spec.sites if s.name == "tip")
+    body = tip.parent.add_body(name="payload", pos=tip.pos, mass=0.2)
+    body.inertia = [1e-12, 1e-12, 1e-12]
+    body.explicitinertial = True
+    ref = spec.compile()
+    ref.opt.gravity = scene.model.opt.gravity
+
+    rng = np.random.default_rng(1)
+    q = rng.normal(0.0, 0.05, scene.model.nq)
+    out = []
+    for model in (scene.model, ref):
+        d = mujoco.MjData(model)
+        d.qpos[:] = q
+        mujoco.mj_forward(model, d)
+        dense = np.zeros((model.nv, model.nv))
+        mujoco.mj_fullM(model, d, dense)
+        out.append((dense, d.qfrc_bias.copy()))
+    assert np.allclose(out[0][0], out[1][0], rtol=1e-9, atol=1e-12)
+    assert np.allclose(out[0][1], out[1][1], rtol=1e-9, atol=1e-12)
+    assert ArmDesign(vertebrae_per_segment=3) == scenario.arm
+
+
+def test_sweep_through_ray(tiny: Path, tmp_path: Path) -> None:
+    ray = pytest.importorskip("ray")
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    try:
+        params = [sw.parse_param("controller=open_loop,closed_loop")]
+        result = sw.run(
+            sw.from_scenario(tiny, params), tmp_path / "ray", executor="ray", progress=False
+        )
+    finally:
+        ray.shutdown()
+    assert [r.status for r in result.rows] == ["completed", "completed"]
+    _check_table_equals_reports(result)
+    local = sw.run(sw.from_scenario(tiny, params), tmp_path / "local", workers=1, progress=False)
+    for a, b in zip(result.rows, local.rows, strict=True):
+        assert a.report["tip_error_rms_mm"] == b.report["tip_error_rms_mm"]
