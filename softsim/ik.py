@@ -410,8 +410,8 @@ def _alternation(n: int) -> np.ndarray:
     return _ALTERNATION[n]
 
 
-def _alpha_poly(s: np.ndarray, a1: np.ndarray, a2: np.ndarray, extra: tuple[float, ...]):
-    """alpha = a1 s + a2 s^2 + a3 s^3 + ... by Horner (a1, a2 broadcast against s)."""
+def _alpha_poly(s: np.ndarray, a1: Any, a2: Any, extra: Sequence[Any]):
+    """alpha = a1 s + a2 s^2 + a3 s^3 + ... by Horner (coefficients broadcast against s)."""
     p: Any = 0.0
     for c in reversed(extra):
         p = (p + c) * s
@@ -419,13 +419,14 @@ def _alpha_poly(s: np.ndarray, a1: np.ndarray, a2: np.ndarray, extra: tuple[floa
 
 
 def _planar_system(
-    x: np.ndarray, rho: np.ndarray, z: np.ndarray, lengths: np.ndarray, extra: tuple[float, ...]
+    x: np.ndarray, rho: np.ndarray, z: np.ndarray, lengths: np.ndarray, extra: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Residual F, Jacobian J and arc half-angles h of the fused planar IK, batched over rows.
 
     Unknowns per row: x = (a1, a2, L_b, sigma_1..sigma_{n-1}); sigma_0 = 0, sigma_n = 1. The chord
     of arc j is L_b (X_j, Z_j), the integral of (sin alpha, cos alpha) over [sigma_{j-1}, sigma_j]
-    (Gauss-Legendre, GL_NODES per interval). Equations: the backbone tip is the target (2) and each
+    (Gauss-Legendre, GL_NODES per interval); ``extra`` (rows, K) holds each row's fixed a3...
+    Equations: the backbone tip is the target (2) and each
     chord needs exactly the arc length L_j by P1, ell_j = L_b r_j h_j / sin h_j (n). Node j is then
     the backbone point at sigma_j, and the last node is the backbone tip: tip closure included.
     """
@@ -441,7 +442,7 @@ def _planar_system(
     d = sig[:, 1:] - sig[:, :-1]
     s = sig[:, :-1, None] + d[:, :, None] * xg
     w = d[:, :, None] * wg
-    al = _alpha_poly(s, a1[:, None, None], a2[:, None, None], extra)
+    al = _alpha_poly(s, a1[:, None, None], a2[:, None, None], list(extra.T[:, :, None, None]))
     ws = w * np.sin(al)
     wc = w * np.cos(al)
     big_x = ws.sum(-1)
@@ -456,7 +457,7 @@ def _planar_system(
     gz[:, :, 1] = -(wss * s).sum(-1)
     if n > 1:
         se = x[:, 3:]
-        ae = _alpha_poly(se, a1[:, None], a2[:, None], extra)
+        ae = _alpha_poly(se, a1[:, None], a2[:, None], list(extra.T[:, :, None]))
         sa, ca = np.sin(ae), np.cos(ae)
         j = np.arange(n - 1)
         gx[:, j, 3 + j] += sa
@@ -503,10 +504,10 @@ def _planar_newton(
     rho: np.ndarray,
     z: np.ndarray,
     lengths: np.ndarray,
-    extra: tuple[float, ...],
-    max_iter: int = 40,
+    extra: np.ndarray,
+    max_iter: int = 16,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Damped Newton on the fused planar system for every row.
+    """Damped Newton on the fused planar system for every row (``extra``: (rows, K) a3...).
 
     Returns:
         ``x, h, residual max-norm, iterations`` per row. Rows whose residual stays above
@@ -527,10 +528,10 @@ def _planar_newton(
             step = np.stack([_lstsq_step(jac[i], f[i]) for i in idx])
         lam = np.ones(idx.size)
         todo = np.arange(idx.size)
-        for _ in range(20):
+        for _ in range(10):
             rows = idx[todo]
             xt = x[rows] + lam[todo, None] * step[todo]
-            ft, jt, ht = _planar_system(xt, rho[rows], z[rows], lengths, extra)
+            ft, jt, ht = _planar_system(xt, rho[rows], z[rows], lengths, extra[rows])
             nt = np.max(np.abs(ft), axis=1)
             ok = _valid_rows(xt) & np.isfinite(nt) & (nt < norm[rows])
             acc = rows[ok]
@@ -1709,22 +1710,62 @@ def solve_batch(
         if _fast_applies(post)
         else np.zeros(n_pts, bool)
     )
-    if fast_rows.size:
-        gamma = np.arctan2(rho[fast_rows], pts[fast_rows, 2])
-        x0 = np.stack([_planar_guess(g, lengths, post.extra, post.branch) for g in gamma])
-        x, h, norm, _ = _planar_newton(x0, rho[fast_rows], pts[fast_rows, 2], lengths, post.extra)
-        good = (norm <= 1e-12) & np.all(2.0 * np.abs(h) <= design.theta_max + THETA_SLACK, axis=1)
-        rows = fast_rows[good]
+
+    def accept(rows: np.ndarray, x: np.ndarray, h: np.ndarray, label: Callable[[int], str]):
         b0 = np.where(rho[rows] > 0.0, np.arctan2(pts[rows, 1], pts[rows, 0]), 0.0)
-        theta = 2.0 * np.abs(h[good])
-        phi = np.where(h[good] >= 0.0, b0[:, None], b0[:, None] + np.pi)
+        theta = 2.0 * np.abs(h)
+        phi = np.where(h >= 0.0, b0[:, None], b0[:, None] + np.pi)
         phi = np.where(theta > 0.0, np.pi - np.mod(np.pi - phi, 2.0 * np.pi), 0.0)
         config[rows] = np.stack([theta, phi], axis=-1)
-        lb[rows] = x[good, 2]
-        coef[rows] = np.column_stack([x[good, 0], x[good, 1], b0])
-        node_s[rows] = np.column_stack([x[good, 3:], np.ones(rows.size)]) * x[good, 2:3]
+        lb[rows] = x[:, 2]
+        coef[rows] = np.column_stack([x[:, 0], x[:, 1], b0])
+        node_s[rows] = np.column_stack([x[:, 3:], np.ones(len(rows))]) * x[:, 2:3]
         for r in rows:
-            fallback[r] = "primary"
+            fallback[r] = label(int(r))
+
+    def newton(rows: np.ndarray, x0: np.ndarray, extra: np.ndarray):
+        x, h, norm, _ = _planar_newton(x0, rho[rows], pts[rows, 2], lengths, extra)
+        conv = norm <= 1e-12
+        good = conv & np.all(2.0 * np.abs(h) <= design.theta_max + THETA_SLACK, axis=1)
+        return x, h, conv, good
+
+    if fast_rows.size:
+        gamma = np.arctan2(rho, pts[:, 2])
+        base = np.tile(np.asarray(post.extra, float), (fast_rows.size, 1))
+        x0 = np.stack(
+            [_planar_guess(gamma[r], lengths, post.extra, post.branch) for r in fast_rows]
+        )
+        x, h, _, good = newton(fast_rows, x0, base)
+        accept(fast_rows[good], x[good], h[good], lambda r: "primary")
+        rest = fast_rows[~good]
+        if rest.size and opts.fallback and post.mode_set == "P" and "a3" not in opts.explicit:
+            # The a3 continuation of _candidates, vectorised over the remaining rows.
+            tail = post.extra[1:]
+            scale = np.maximum(np.abs(gamma[rest]), 1e-6)
+            for sg in (1.0, -1.0):
+                warm: dict[int, np.ndarray] = {}
+                for v in (0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0):
+                    todo = np.array([r for r in rest if fallback[r] is None], dtype=int)
+                    if todo.size == 0:
+                        break
+                    a3 = {
+                        int(r): float(f"{sg * v * sc:.4g}")
+                        for r, sc in zip(rest, scale, strict=True)
+                    }
+                    extra = np.array([(a3[r], *tail) for r in todo], float)
+                    x0 = np.stack(
+                        [
+                            warm[r]
+                            if r in warm
+                            else _planar_guess(gamma[r], lengths, (a3[r], *tail), post.branch)
+                            for r in todo
+                        ]
+                    )
+                    x, h, conv, good = newton(todo, x0, extra)
+                    for i, r in enumerate(todo):
+                        if conv[i]:
+                            warm[int(r)] = x[i]
+                    accept(todo[good], x[good], h[good], lambda r, a3=a3: f"posture:a3={a3[r]:g}")
     for r in np.flatnonzero(np.array([f is None for f in fallback])):
         try:
             p = check_target(pts[r])
