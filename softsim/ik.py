@@ -30,6 +30,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 from scipy import optimize
+from scipy.linalg import lapack
 
 from softsim import kinematics as kin
 from softsim.backbone import (
@@ -607,7 +608,10 @@ class _Quad:
         self.sw = sw
         self.n = n
         self.m = m
-        self.powers = np.array([[0.0], [1.0], [2.0]])
+        block = np.zeros((n * m, n))
+        for j in range(n):
+            block[j * m : (j + 1) * m, j] = 1.0
+        self.block = block
 
     @classmethod
     def get(cls, n: int) -> _Quad:
@@ -635,10 +639,13 @@ def _system_single(
         al = _alpha_poly(s, a1, a2, extra)
     else:
         al = (a1 + a2 * s) * s
-    e = np.stack((np.sin(al), np.cos(al))) * w
-    sums = (e[:, None, :] * (s**quad.powers)).reshape(2, 3, n, m).sum(-1).tolist()
-    sx, sxs, sxs2 = sums[0]
-    cz, czs, czs2 = sums[1]
+    e = np.empty((6, n * m))
+    np.sin(al, out=e[0])
+    np.cos(al, out=e[1])
+    np.multiply(e[:2], w, out=e[:2])
+    np.multiply(e[:2], s, out=e[2:4])
+    np.multiply(e[2:4], s, out=e[4:])
+    sx, cz, sxs, czs, sxs2, czs2 = (e @ quad.block).tolist()
     end_sin = []
     end_cos = []
     for k in range(1, n):
@@ -734,9 +741,12 @@ def _newton_single(
     norm = max(abs(v) for v in f)
     it = 0
     while norm > NEWTON_TOL and it < max_iter:
-        try:
-            step = np.linalg.solve(jac, f).tolist()
-        except np.linalg.LinAlgError:
+        # LAPACK directly: numpy.linalg.solve's wrapper costs twice the 5x5 solve itself.
+        _, _, sol, info = lapack.dgesv(jac, f)
+        if info != 0:
+            break
+        step = sol.tolist()
+        if not all(math.isfinite(v) for v in step):
             break
         lam = 1.0
         accepted = False
