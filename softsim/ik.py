@@ -663,6 +663,7 @@ def _system_single(
     hs = []
     row_x = jac[0]
     row_z = jac[1]
+    cols = (0, 1, *range(3, nv))
     for j in range(n):
         bx, bz = sx[j], cz[j]
         tip_x += bx
@@ -693,17 +694,19 @@ def _system_single(
             gp = (sh - h * ch) / (sh * sh)
         hs.append(h)
         row = jac[2 + j]
-        lg = big_l * g
         lrgp = big_l * r * gp
-        for v in range(nv):
-            gxv, gzv = gx[v], gz[v]
-            dchi = (bz * gxv - bx * gzv) / r2
-            dh = dchi - dtheta_prev[v]
-            row[v] = lg * (bx * gxv + bz * gzv) / r + lrgp * dh
-            dtheta_prev[v] = 2.0 * dchi - dtheta_prev[v]
+        kx, kz = bz / r2, bx / r2
+        px, pz = big_l * g * bx / r, big_l * g * bz / r
+        for v in cols:  # every column but L_b's, where the chord derivatives vanish
+            gxv = gx[v]
+            gzv = gz[v]
+            dchi = kx * gxv - kz * gzv
+            dtp = dtheta_prev[v]
+            row[v] = px * gxv + pz * gzv + lrgp * (dchi - dtp)
+            dtheta_prev[v] = 2.0 * dchi - dtp
             row_x[v] += big_l * gxv
             row_z[v] += big_l * gzv
-        row[2] += r * g
+        row[2] = r * g
         f[2 + j] = big_l * r * g - lengths[j]
         theta_prev += 2.0 * h
     row_x[2] += tip_x
