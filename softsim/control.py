@@ -49,10 +49,15 @@ DEFAULT_CONTROLLER = "closed_loop"
 
 GRAVITY_SECTIONS = 9
 """Sections per segment at which the gravity moment is evaluated and averaged."""
-JACOBIAN_DAMPING = 2e-3
+JACOBIAN_DAMPING = 1e-2
 """Damping of the tip-Jacobian pseudo-inverse (m): limits corrections near singular poses."""
 CORRECTION_LIMIT = 0.35
 """Largest integral correction of one bending-vector component (rad), an anti-windup bound."""
+SLIDE_CORRECTION_LIMIT = 0.02
+"""Largest integral correction of the slide (m)."""
+SLIDE_WEIGHT = 25.0
+"""Weight of the slide in the closed loop's pseudo-inverse relative to a bending component: the
+tip moves along the insertion axis by the slide rather than by bending the arm."""
 
 
 @dataclass(frozen=True)
@@ -61,7 +66,6 @@ class Gains:
 
     tip_gain: float = 4.0
     shape_gain: float = 2.0
-    slide_gain: float = 4.0
     pretension: float = 1.0
 
 
@@ -76,10 +80,17 @@ class Measurement:
 
 @dataclass(frozen=True)
 class Command:
-    """Actuator commands of one tick: slide position (m, None if locked) and tendon controls."""
+    """Actuator commands of one tick: slide position (m, None if locked) and tendon controls.
+
+    ``tendon_rate`` and ``slide_rate`` are the planned rates of change of those commands (per
+    second): the runner ramps the commands with them over the physics steps of the tick, so a
+    stiff servo sees a smooth command instead of a staircase.
+    """
 
     slide: float | None
     tendons: np.ndarray
+    tendon_rate: np.ndarray | None = None
+    slide_rate: float = 0.0
 
 
 # ----------------------------------------------------------------------------------------------
@@ -243,10 +254,18 @@ def tip_jacobians(bending: np.ndarray, design: ArmDesign, h: float = 1e-6) -> np
     return np.swapaxes((tp - tm) / (2.0 * h), -1, -2)
 
 
-def damped_pinv(jac: np.ndarray, damping: float = JACOBIAN_DAMPING) -> np.ndarray:
-    """J^T (J J^T + lambda^2 I)^-1, batched."""
-    jj = jac @ np.swapaxes(jac, -1, -2) + damping**2 * np.eye(jac.shape[-2])
-    return np.swapaxes(np.linalg.solve(jj, jac), -1, -2)
+def damped_pinv(
+    jac: np.ndarray, damping: float | None = None, weights: np.ndarray | None = None
+) -> np.ndarray:
+    """Weighted damped pseudo-inverse W J^T (J W J^T + lambda^2 I)^-1, batched.
+
+    ``weights`` (one per column of J) make some coordinates cheaper to move than others.
+    """
+    lam = JACOBIAN_DAMPING if damping is None else damping
+    w = np.ones(jac.shape[-1]) if weights is None else np.asarray(weights, float)
+    jw = jac * w
+    jj = jw @ np.swapaxes(jac, -1, -2) + lam**2 * np.eye(jac.shape[-2])
+    return np.swapaxes(np.linalg.solve(jj, jw), -1, -2)
 
 
 def tendon_matrix(design: ArmDesign) -> np.ndarray:
@@ -260,28 +279,59 @@ def tendon_matrix(design: ArmDesign) -> np.ndarray:
     return a.reshape(n * k, 2 * n)
 
 
+def _rate(values: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Time derivative of sampled values (central differences, one-sided at the ends)."""
+    if t.size < 2:
+        return np.zeros_like(values)
+    dt = np.diff(t)
+    dv = np.diff(values, axis=0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        seg = np.where(
+            (dt > 0)[(...,) + (None,) * (values.ndim - 1)],
+            dv / np.where(dt > 0, dt, 1.0)[(...,) + (None,) * (values.ndim - 1)],
+            0.0,
+        )
+    out = np.empty_like(values)
+    out[0] = seg[0]
+    out[-1] = seg[-1]
+    out[1:-1] = 0.5 * (seg[:-1] + seg[1:])
+    return out
+
+
 # ----------------------------------------------------------------------------------------------
 # controllers
 
 
 @dataclass(frozen=True)
 class SceneInfo:
-    """What a controller needs to know about the compiled scene (filled in by the runner)."""
+    """What a controller needs to know about the compiled scene (filled in by the runner).
+
+    ``tendon_kp``/``tendon_kv`` are the length servos' gains (0 for tension motors), ``slide_kp``/
+    ``slide_kv`` the insertion servo's, ``slide_load`` the force (N, along +z of the slide) the
+    slide must supply to carry the arm's weight.
+    """
 
     design: ArmDesign
     actuator: str
     tendon_kp: float
+    tendon_kv: float
     rest_lengths: np.ndarray
     ctrl_range: np.ndarray
     gravity_base: np.ndarray
     masses: MassModel
     slide_kp: float
+    slide_kv: float
     slide_locked: bool
     slide_load: float
+    slide_range: tuple[float, float] = (-math.inf, math.inf)
 
 
 class Controller:
-    """Base: interpolation of precomputed plan quantities and the command of one tick."""
+    """Base: interpolation of precomputed plan quantities and the command of one tick.
+
+    Subclasses fill ``_dl`` (tendon length changes per plan sample, or tensions) and ``_slide``
+    (slide commands per plan sample) in :meth:`prepare`.
+    """
 
     name = "controller"
     needs_measurement = False
@@ -294,7 +344,6 @@ class Controller:
         self.scene: SceneInfo | None = None
         self.plan: Plan | None = None
 
-    # -- preparation
     def prepare(self, scene: SceneInfo, plan: Plan) -> None:
         """Precompute everything that depends on the plan only (vectorised over its samples)."""
         if scene.design != plan.design:
@@ -303,13 +352,16 @@ class Controller:
         self.plan = plan
         self._t = plan.time
         self._dl = self._tendon_dl(plan.config).reshape(plan.time.size, -1)
-        self._slide = plan.depth + self._slide_offset()
+        self._slide = plan.depth.copy()
+        self._finish()
+
+    def _finish(self) -> None:
+        """Rates of the precomputed commands (for the runner's ramps within a tick)."""
+        self._dl_rate = _rate(self._dl, self._t)
+        self._slide_rate = _rate(self._slide, self._t)
 
     def _tendon_dl(self, config: np.ndarray) -> np.ndarray:
         raise NotImplementedError
-
-    def _slide_offset(self) -> float:
-        return 0.0
 
     def _interp(self, t: float) -> tuple[int, float]:
         times = self._t
@@ -329,15 +381,23 @@ class Controller:
 
     def _to_ctrl(self, dl: np.ndarray) -> np.ndarray:
         sc = self.scene
-        assert sc is not None
         return np.clip(sc.rest_lengths + dl, sc.ctrl_range[:, 0], sc.ctrl_range[:, 1])
 
-    # -- one tick
+    def _slide_ctrl(self, value: float) -> float | None:
+        sc = self.scene
+        if sc.slide_locked:
+            return None
+        return float(np.clip(value, sc.slide_range[0], sc.slide_range[1]))
+
     def command(self, t: float, measurement: Measurement | None = None) -> Command:
         """Commands at time t."""
         i, a = self._interp(t)
-        slide = None if self.scene.slide_locked else float(self._lerp(self._slide, i, a))
-        return Command(slide, self._to_ctrl(self._lerp(self._dl, i, a)))
+        return Command(
+            self._slide_ctrl(float(self._lerp(self._slide, i, a))),
+            self._to_ctrl(self._lerp(self._dl, i, a)),
+            self._dl_rate[i],
+            float(self._slide_rate[i]),
+        )
 
 
 class OpenLoop(Controller):
@@ -358,7 +418,13 @@ class OpenLoop(Controller):
 
 
 class Compensated(Controller):
-    """Per-vertebra chord map plus feed-forward tension (bend and gravity) and slide load."""
+    """Per-vertebra chord map, feed-forward tension (bend, gravity) and servo feed-forwards.
+
+    A length servo's force is ``kp (ctrl - l) - kv dl/dt``: holding tension T at length l needs
+    ``ctrl = l - T/kp``, and moving with the plan without the damper braking it needs
+    ``+ (kv/kp) dl/dt`` of the planned length rate. The slide gets the same two terms for the
+    arm's weight along its axis and the planned insertion speed.
+    """
 
     name = "compensated"
 
@@ -369,28 +435,47 @@ class Compensated(Controller):
         ).reshape(plan.time.size, -1)
         self._moment = tendon_moment(plan.config, design, scene.gravity_base, scene.masses)
         super().prepare(scene, plan)
+        if scene.actuator == "length" and scene.tendon_kp > 0.0:
+            self._dl = self._dl + scene.tendon_kv / scene.tendon_kp * _rate(self._dl, plan.time)
+        if not scene.slide_locked and scene.slide_kp > 0.0:
+            self._slide = (
+                plan.depth
+                + scene.slide_load / scene.slide_kp
+                + scene.slide_kv / scene.slide_kp * _rate(plan.depth, plan.time)
+            )
+        self._tff_rate = _rate(self._tff, plan.time)
+        self._finish()
 
     def _tendon_dl(self, config: np.ndarray) -> np.ndarray:
         dl = kin.chord_tendon_dl(config, self.scene.design).reshape(config.shape[0], -1)
+        if self.scene.actuator != "length":
+            return dl
         return dl - self._tff / self.scene.tendon_kp
 
-    def _slide_offset(self) -> float:
-        sc = self.scene
-        return sc.slide_load / sc.slide_kp if sc.slide_kp > 0.0 else 0.0
+    def _tension_ctrl(self, tension: np.ndarray) -> np.ndarray:
+        return np.clip(tension, 0.0, self.scene.design.max_tension)
 
     def command(self, t: float, measurement: Measurement | None = None) -> Command:
         if self.scene.actuator == "length":
             return super().command(t, measurement)
         i, a = self._interp(t)
-        slide = None if self.scene.slide_locked else float(self._lerp(self._slide, i, a))
-        return Command(slide, self._tension_ctrl(self._lerp(self._tff, i, a)))
-
-    def _tension_ctrl(self, tension: np.ndarray) -> np.ndarray:
-        return np.clip(tension, 0.0, self.scene.design.max_tension)
+        return Command(
+            self._slide_ctrl(float(self._lerp(self._slide, i, a))),
+            self._tension_ctrl(self._lerp(self._tff, i, a)),
+            self._tff_rate[i],
+            float(self._slide_rate[i]),
+        )
 
 
 class ClosedLoop(Compensated):
-    """Compensated commands corrected by integral feedback on the measured tip and shape."""
+    """Compensated commands corrected by integral feedback on the measured tip and shape.
+
+    The correction ``z`` (bending vectors, 2n, plus the slide when it is free) integrates
+    ``tip_gain * P e_tip + shape_gain * N e_shape``: P is the weighted damped pseudo-inverse of
+    the extended tip Jacobian [d tip/d w, d tip/d d] (the slide is the cheap way to move the tip
+    along the insertion axis), N = I - P J its null-space projector and e_shape the planned minus
+    measured bending vectors (and insertion depth).
+    """
 
     name = "closed_loop"
     needs_measurement = True
@@ -400,44 +485,56 @@ class ClosedLoop(Compensated):
         design = scene.design
         n = design.n_segments
         jac = tip_jacobians(plan.bending, design)
-        pinv = damped_pinv(jac)
-        self._pinv = pinv
-        self._null = np.eye(2 * n) - pinv @ jac
+        weights = np.ones(2 * n)
+        if not scene.slide_locked:
+            axial = np.zeros((*jac.shape[:-1], 1))
+            axial[..., 2, 0] = 1.0
+            jac = np.concatenate([jac, axial], axis=-1)
+            weights = np.append(weights, SLIDE_WEIGHT)
+        self._pinv = damped_pinv(jac, weights=weights)
+        self._null = np.eye(jac.shape[-1]) - self._pinv @ jac
         self._a = tendon_matrix(design)
         self._tip_ref = plan.tip_reference
-        self._w = plan.bending.reshape(plan.time.size, -1)
-        self.z = np.zeros(2 * n)
-        self.z_slide = 0.0
+        ref = plan.bending.reshape(plan.time.size, -1)
+        if not scene.slide_locked:
+            ref = np.concatenate([ref, plan.depth[:, None]], axis=1)
+        self._ref = ref
+        self.z = np.zeros(jac.shape[-1])
+        self._limit = np.full(jac.shape[-1], CORRECTION_LIMIT)
+        if not scene.slide_locked:
+            self._limit[-1] = SLIDE_CORRECTION_LIMIT
         self._dt = 1.0 / self.rate
+        self._nw = 2 * n
 
     def command(self, t: float, measurement: Measurement | None = None) -> Command:
         i, a = self._interp(t)
         g = self.gains
         sc = self.scene
+        nw = self._nw
         if measurement is not None:
             e_tip = self._lerp(self._tip_ref, i, a) - measurement.tip
-            e_w = self._lerp(self._w, i, a) - measurement.bending.reshape(-1)
-            pinv = self._pinv[i]
-            step = g.tip_gain * (pinv @ e_tip) + g.shape_gain * (self._null[i] @ e_w)
-            self.z = np.clip(self.z + self._dt * step, -CORRECTION_LIMIT, CORRECTION_LIMIT)
+            meas = measurement.bending.reshape(-1)
             if not sc.slide_locked:
-                e_d = float(self._lerp(self.plan.depth, i, a)) - measurement.insertion
-                self.z_slide = float(
-                    np.clip(self.z_slide + self._dt * g.slide_gain * e_d, -0.02, 0.02)
-                )
+                meas = np.append(meas, measurement.insertion)
+            e_shape = self._lerp(self._ref, i, a) - meas
+            step = g.tip_gain * (self._pinv[i] @ e_tip) + g.shape_gain * (self._null[i] @ e_shape)
+            self.z = np.clip(self.z + self._dt * step, -self._limit, self._limit)
         slide = None
         if not sc.slide_locked:
-            slide = float(self._lerp(self._slide, i, a)) + self.z_slide
+            slide = self._slide_ctrl(float(self._lerp(self._slide, i, a)) + self.z[nw])
+        zw = self.z[:nw]
         if sc.actuator == "length":
-            dl = self._lerp(self._dl, i, a) + self._a @ self.z
-            return Command(slide, self._to_ctrl(dl))
+            dl = self._lerp(self._dl, i, a) + self._a @ zw
+            return Command(slide, self._to_ctrl(dl), self._dl_rate[i], float(self._slide_rate[i]))
         moment = self._lerp(self._moment, i, a) + (
-            sc.design.bending_stiffness * self.z.reshape(-1, 2) / sc.design.lengths[:, None]
+            sc.design.bending_stiffness * zw.reshape(-1, 2) / sc.design.lengths[:, None]
         )
         per = moment.copy()
         per[:-1] -= moment[1:]
         tension = distribute_moment(per, sc.design, g.pretension).reshape(-1)
-        return Command(slide, self._tension_ctrl(tension))
+        return Command(
+            slide, self._tension_ctrl(tension), self._tff_rate[i], float(self._slide_rate[i])
+        )
 
 
 def make(name: str, gains: Gains | None = None, rate: float = 100.0) -> Controller:

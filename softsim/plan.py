@@ -408,39 +408,27 @@ def from_traction(
     design: ArmDesign,
     path: Any,
     speed: float = 0.05,
-    lead_in: float = 0.03,
     settle_time: float = 2.0,
     plan_time_s: float = 0.0,
 ) -> Plan:
-    """Plan of a traction plan: straight lead-in to the hole, the steps, a settling hold.
+    """Plan of a traction plan: the insertion steps, then a settling hold at the end.
 
-    The tip's distance travelled (lead-in plus arc length along the path) follows one quintic
-    time law whose mean speed is ``speed``, so the run starts and ends at rest.
+    The run starts at insertion depth 0 (state A: the straight arm's tip at the hole centre). The
+    tip's arc length along the path follows one quintic time law whose mean speed is ``speed``,
+    so the run starts and ends at rest.
     """
     depth = np.asarray(tplan.depth, float)
     q = np.asarray(tplan.config, float)
     ref = np.asarray(tplan.reference, float)
     s_path, _ = path.closest(ref)
     s_path = np.maximum.accumulate(np.asarray(s_path, float))
-    total = lead_in + float(s_path[-1])
+    total = max(float(s_path[-1]), 1e-9)
     move_time = max(total / speed, 1e-3)
     grid = np.linspace(0.0, 1.0, 2001)
     lam = quintic(grid)
-
-    def time_of(distance: np.ndarray) -> np.ndarray:
-        return move_time * np.interp(np.asarray(distance) / total, lam, grid)
-
-    n = design.n_segments
-    k_lead = max(2, math.ceil(lead_in / max(speed, 1e-6) * SAMPLE_RATE / 5.0)) if lead_in else 0
-    lead_d = np.linspace(-lead_in, 0.0, k_lead + 1)[:-1] if lead_in > 0.0 else np.zeros(0)
-    t_lead = time_of(lead_d + lead_in)
-    t_steps = time_of(lead_in + s_path)
-    t_steps = np.maximum.accumulate(t_steps)
-    times = np.concatenate([t_lead, t_steps])
-    configs = np.concatenate([np.zeros((lead_d.size, n, 2)), q])
-    depths = np.concatenate([lead_d, depth])
-    refs = np.concatenate([np.stack([np.zeros_like(lead_d)] * 2 + [lead_d], axis=1), ref])
-    states = np.concatenate([np.full(lead_d.size, "A"), np.asarray(tplan.state, dtype=str)])
+    times = np.maximum.accumulate(move_time * np.interp(s_path / total, lam, grid))
+    configs, depths, refs = q, depth, ref
+    states = np.asarray(tplan.state, dtype=str)
     if settle_time > 0.0:
         times = np.append(times, times[-1] + settle_time)
         configs = np.concatenate([configs, configs[-1:]])
@@ -460,7 +448,7 @@ def from_traction(
         kind="traction",
         state=states,
         checkpoints=checkpoints,
-        path_points=extended_path_points(path, before=design.total_length + lead_in + 0.05),
+        path_points=extended_path_points(path, before=design.total_length + 0.05),
         slide_locked=False,
         plan_time_s=plan_time_s,
         status=status,
@@ -535,9 +523,7 @@ def from_scenario(scenario: Any) -> Plan:
         start = _time.perf_counter()
         tplan = traction.follow(path, design, **kwargs)
         elapsed = _time.perf_counter() - start
-        return from_traction(
-            tplan, design, path, p["speed"], p["lead_in"], p["settle_time"], elapsed
-        )
+        return from_traction(tplan, design, path, p["speed"], p["settle_time"], elapsed)
     except InputError as exc:
         if isinstance(exc, ScenarioError):
             raise
@@ -549,7 +535,7 @@ def clearance_from_environment(environment: Any, design: ArmDesign) -> Any:
     where the environment does not say)."""
     import dataclasses
 
-    from softsim.traction import Clearance
+    from softsim.pathmetrics import Clearance
 
     names = {f.name for f in dataclasses.fields(Clearance)}
     kwargs: dict[str, Any] = {}

@@ -35,8 +35,8 @@ accepts a ``*_deg`` twin in degrees (never both):
       ``{arc = {radius = 0.35, angle_deg = 60, bend_plane_deg = 0}}``, ``{helix = {...}}``,
       ``{spline = {...}}``: the keys of the ``softsim.paths`` constructor of that name),
       ``method`` (``"head"``, ``"relay"``, ``"ftl"``, ``"clearance"``), ``du`` (m), ``speed``
-      (mean tip speed along the path, m/s), ``lead_in`` (straight insertion before the hole, m),
-      ``settle_time`` (s).
+      (mean tip speed along the path, m/s), ``settle_time`` (s). The run starts at insertion
+      depth 0 (the straight arm's tip at the hole centre, state A).
 
     Free-space plans (targets, line, arc) lock the slide at insertion depth 0; a traction plan
     drives it.
@@ -58,7 +58,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from softsim.design import ArmDesign, Backbone
+from softsim.design import ArmDesign
 from softsim.errors import InputError
 
 SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
@@ -68,7 +68,7 @@ CONTROLLERS = ("open_loop", "compensated", "closed_loop")
 DEFAULT_CONTROLLER = "closed_loop"
 PLAN_KINDS = ("targets", "line", "arc", "traction")
 TRACTION_METHODS = ("head", "relay", "ftl", "clearance")
-PLACEMENTS = ("vertical", "horizontal")
+PLACEMENTS = ("vertical", "horizontal", "upright")
 ACTUATORS = ("length", "tension")
 INTEGRATORS = ("Euler", "RK4", "implicit", "implicitfast")
 PATH_PIECES = ("straight", "arc", "helix", "spline")
@@ -316,7 +316,10 @@ def _read_dataclass(
             raise where.error(key, value, f"either {name} (rad) or {name}_deg (deg), not both")
         default = defaults[name]
         if dataclasses.is_dataclass(default):
-            kwargs[name] = type(default)(**_read_dataclass(where.sub(name), value, type(default)))
+            sub = where.sub(name)
+            kwargs[name] = _construct(
+                sub, type(default), _read_dataclass(sub, value, type(default))
+            )
             continue
         converted = _to_field_value(where, key, value, default)
         kwargs[name] = _scale_deg(converted) if deg else converted
@@ -334,9 +337,14 @@ def _construct(where: _Where, cls: type, kwargs: dict[str, Any]) -> Any:
 
 
 def _plain(value: Any) -> Any:
-    """Dataclass / tuple values as JSON-able dicts and lists."""
+    """Dataclass / tuple values as JSON-able dicts and lists (None fields left out: TOML has no
+    null, and an absent key means the default)."""
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
-        return {f.name: _plain(getattr(value, f.name)) for f in dataclasses.fields(value) if f.init}
+        return {
+            f.name: _plain(getattr(value, f.name))
+            for f in dataclasses.fields(value)
+            if f.init and getattr(value, f.name) is not None
+        }
     if isinstance(value, tuple | list):
         return [_plain(v) for v in value]
     return value
@@ -411,7 +419,6 @@ PLAN_KEYS: dict[str, dict[str, Key]] = {
         "method": Key(choice(TRACTION_METHODS), "clearance"),
         "du": Key(number(1e-4, 0.1, unit="m"), 0.005),
         "speed": Key(number(1e-3, 1.0, exclusive_min=True, unit="m/s"), 0.05),
-        "lead_in": Key(number(0.0, 1.0, unit="m"), 0.03),
         "settle_time": Key(_TIME, 2.0),
     },
 }
@@ -424,9 +431,9 @@ def path_function(kind: str) -> Callable[..., Any]:
     return getattr(paths, kind)
 
 
-def _read_piece(where: _Where, index: int, piece: Any) -> dict[str, Any]:
+def _read_piece(where: _Where, index: int, piece: Any, key: str = "path") -> dict[str, Any]:
     """One path piece ``{kind = value}``: a length for ``straight``, else a table of arguments."""
-    key = f"path[{index}]"
+    key = f"{key}[{index}]"
     expected = "a one-key table such as {straight = 0.1} or {arc = {radius = 0.35, angle_deg = 60}}"
     if not isinstance(piece, dict) or len(piece) != 1:
         raise where.error(key, piece, expected)
@@ -456,13 +463,16 @@ def _read_piece(where: _Where, index: int, piece: Any) -> dict[str, Any]:
                 if value and isinstance(value[0], list)
                 else vector(len(value))(where, f"{key}.{kind}.{arg}", value)
             )
-        elif _is_number(value):
-            v = number()(where, f"{key}.{kind}.{arg}", value)
-            out[name] = math.radians(v) if name != arg else v
-        elif isinstance(value, str | bool):
+        elif isinstance(params[name].default, bool | str):
+            kind_of = type(params[name].default)
+            if not isinstance(value, kind_of):
+                want = "true or false" if kind_of is bool else "a string"
+                raise where.error(f"{key}.{kind}.{arg}", value, want)
             out[name] = value
         else:
-            raise where.error(f"{key}.{kind}.{arg}", value, "a number, a list or a string")
+            unit = "deg" if name != arg else "rad" if _angle_field(name) or name == "angle" else "m"
+            v = number(unit=unit)(where, f"{key}.{kind}.{arg}", value)
+            out[name] = math.radians(v) if name != arg else v
     missing = [
         n
         for n, p in params.items()
@@ -483,7 +493,7 @@ def build_path(pieces: list[dict[str, Any]]) -> Any:
     return built[0] if len(built) == 1 else paths.join(*built)
 
 
-def _read_plan(where: _Where, table: Any) -> dict[str, Any]:
+def _read_plan(where: _Where, table: Any, arm: ArmDesign) -> dict[str, Any]:
     if not isinstance(table, dict):
         raise ScenarioError(f"{where.file}: [plan]: expected a table, got {table!r}")
     if "kind" not in table:
@@ -497,7 +507,7 @@ def _read_plan(where: _Where, table: Any) -> dict[str, Any]:
             raise where.error("path", pieces, "a non-empty list of path pieces")
         out["path"] = [_read_piece(where, i, p) for i, p in enumerate(pieces)]
         try:
-            build_path(out["path"])
+            build_path(out["path"]).check(arm)
         except InputError as exc:
             raise ScenarioError(f"{where.file}: [plan] path: {exc}") from None
     return {"kind": kind, **out}
@@ -524,7 +534,8 @@ class Scenario:
     run: dict[str, Any]
     plan: dict[str, Any]
     source: str = "<dict>"
-    environment_overrides: dict[str, Any] = field(default_factory=dict)
+    environment_table: dict[str, Any] = field(default_factory=dict)
+    expect: dict[str, float] = field(default_factory=dict)
 
     @property
     def controller(self) -> str:
@@ -544,12 +555,18 @@ class Scenario:
             "arm": _plain(self.arm),
         }
         if self.environment is not None:
-            env = {k: v for k, v in _plain(self.environment).items() if k in _env_settable()}
-            out["environment"] = {"enabled": True, **env}
+            env = {
+                k: v
+                for k, v in _plain(self.environment).items()
+                if k in _env_settable() and v is not None
+            }
+            out["environment"] = {"enabled": True, **env, **_plain(self.environment_table)}
         out["physics"] = dict(self.physics)
         out["control"] = dict(self.control)
         out["run"] = {k: v for k, v in self.run.items() if v is not None}
         out["plan"] = _plain(self.plan)
+        if self.expect:
+            out["expect"] = dict(self.expect)
         return out
 
     def replace(self, **changes: Any) -> Scenario:
@@ -570,13 +587,17 @@ class Scenario:
         return from_dict(data, source=self.source)
 
 
+ENV_SPECIAL = ("enabled", "pipe", "obstacles")
+"""[environment] keys read by hand: the switch, the pipe (path pieces) and the box obstacles."""
+
+
 def _env_settable() -> set[str]:
     try:
         cls = environment_class()
     except ImportError:
         return set()
     defaults = _dataclass_keys(cls)
-    return {k for k, v in defaults.items() if _settable_default(v)}
+    return {k for k, v in defaults.items() if _settable_default(v) and k not in ENV_SPECIAL}
 
 
 def _settable_default(value: Any) -> bool:
@@ -587,7 +608,96 @@ def _settable_default(value: Any) -> bool:
     return dataclasses.is_dataclass(value)
 
 
-TOP_LEVEL = ("name", "description", "arm", "environment", "physics", "control", "run", "plan")
+TOP_LEVEL = (
+    "name",
+    "description",
+    "arm",
+    "environment",
+    "physics",
+    "control",
+    "run",
+    "plan",
+    "expect",
+)
+
+EXPECT_KEYS: dict[str, str] = {
+    "tip_error_final_mm": "max",
+    "tip_error_rms_mm": "max",
+    "tip_error_max_mm": "max",
+    "shape_error_max_mm": "max",
+    "shape_error_rms_mm": "max",
+    "path_deviation_tip_max_mm": "max",
+    "path_deviation_body_max_mm": "max",
+    "nesf_penetration_max_mm": "max",
+    "nesf_contacts": "max",
+    "hole_rim_contacts": "max",
+    "tendon_tension_max_N": "max",
+    "hole_clearance_min_mm": "min",
+}
+"""The marks a scenario may set in ``[expect]``: report key -> whether it is an upper ("max") or a
+lower ("min") bound. A run meets its marks when it completed and every bound holds."""
+
+
+def _read_expect(where: _Where, table: Any) -> dict[str, float]:
+    keys = {k: Key(number()) for k in EXPECT_KEYS}
+    values = _read_table(where, table, keys)
+    return {k: v for k, v in values.items() if v is not None}
+
+
+def _read_environment(
+    where: _Where, table: Any, plan: dict[str, Any]
+) -> tuple[Any | None, dict[str, Any]]:
+    """The EnvironmentDesign of an [environment] table (None if disabled) and its special keys.
+
+    ``pipe``: a list of path pieces (the syntax of [plan] path), or false for no pipe; default the
+    traction plan's path, or the environment's own default pipe for other plans. ``obstacles``: a
+    list of tables ``{center = [..], half_size = [..], euler = [..]}`` (m, rad; ``euler_deg``).
+    """
+    if not isinstance(table, dict):
+        raise ScenarioError(f"{where.file}: [environment]: expected a table, got {table!r}")
+    if not boolean(where, "enabled", table.get("enabled", True)):
+        return None, {}
+    cls = environment_class()
+    kwargs = _read_dataclass(where, table, cls, skip=ENV_SPECIAL)
+    special: dict[str, Any] = {}
+    if "pipe" in table:
+        pipe = table["pipe"]
+        if pipe is False:
+            kwargs["pipe"] = None
+            special["pipe"] = False
+        elif isinstance(pipe, list) and pipe:
+            pieces = [_read_piece(where, i, p, key="pipe") for i, p in enumerate(pipe)]
+            try:
+                kwargs["pipe"] = build_path(pieces)
+            except InputError as exc:
+                raise ScenarioError(f"{where.file}: [environment] pipe: {exc}") from None
+            special["pipe"] = pieces
+        else:
+            raise where.error("pipe", pipe, "a list of path pieces, or false for no pipe")
+    elif plan["kind"] == "traction":
+        kwargs["pipe"] = build_path(plan["path"])
+    if "obstacles" in table:
+        obstacles = table["obstacles"]
+        if not isinstance(obstacles, list):
+            raise where.error("obstacles", obstacles, "a list of {center, half_size, euler} tables")
+        from softsim.mjcf import Obstacle
+
+        built = []
+        for i, ob in enumerate(obstacles):
+            w_ob = where.sub(f"obstacles[{i}]")
+            built.append(_construct(w_ob, Obstacle, _read_dataclass(w_ob, ob, _ObstacleDefaults)))
+        kwargs["obstacles"] = tuple(built)
+        special["obstacles"] = [_plain(b) for b in built]
+    return _construct(where, cls, kwargs), special
+
+
+@dataclass(frozen=True)
+class _ObstacleDefaults:
+    """Field types of ``softsim.mjcf.Obstacle`` for the table reader (it has no defaults)."""
+
+    center: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    half_size: tuple[float, float, float] = (0.01, 0.01, 0.01)
+    euler: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
 
 def from_dict(data: Any, source: str = "<dict>", default_name: str | None = None) -> Scenario:
@@ -611,24 +721,15 @@ def from_dict(data: Any, source: str = "<dict>", default_name: str | None = None
     w_arm = _Where(source, "arm")
     arm_table = data.get("arm", {})
     arm_kwargs = _read_dataclass(w_arm, arm_table, ArmDesign)
-    if isinstance(arm_kwargs.get("backbone"), dict):
-        arm_kwargs["backbone"] = _construct(w_arm.sub("backbone"), Backbone, arm_kwargs["backbone"])
     arm = _construct(w_arm, ArmDesign, arm_kwargs)
 
-    plan = _read_plan(_Where(source, "plan"), data.get("plan", {}))
+    plan = _read_plan(_Where(source, "plan"), data.get("plan", {}), arm)
 
-    environment = None
-    env_overrides: dict[str, Any] = {}
+    environment, env_table = None, {}
     if "environment" in data:
-        w_env = _Where(source, "environment")
-        env_table = data["environment"]
-        if not isinstance(env_table, dict):
-            raise ScenarioError(f"{source}: [environment]: expected a table, got {env_table!r}")
-        enabled = boolean(w_env, "enabled", env_table.get("enabled", True))
-        if enabled:
-            cls = environment_class()
-            env_overrides = _read_dataclass(w_env, env_table, cls, skip=("enabled",))
-            environment = _construct(w_env, cls, _with_path(cls, env_overrides, plan))
+        environment, env_table = _read_environment(
+            _Where(source, "environment"), data["environment"], plan
+        )
 
     physics = _read_table(_Where(source, "physics"), data.get("physics", {}), PHYSICS_KEYS)
     control = _read_table(_Where(source, "control"), data.get("control", {}), CONTROL_KEYS)
@@ -643,16 +744,9 @@ def from_dict(data: Any, source: str = "<dict>", default_name: str | None = None
         run=run,
         plan=plan,
         source=source,
-        environment_overrides=env_overrides,
+        environment_table=env_table,
+        expect=_read_expect(_Where(source, "expect"), data.get("expect", {})),
     )
-
-
-def _with_path(cls: type, kwargs: dict[str, Any], plan: dict[str, Any]) -> dict[str, Any]:
-    """Give the environment the plan's path for its pipe, where its design takes one."""
-    names = {f.name for f in dataclasses.fields(cls)}
-    if plan["kind"] == "traction" and "path" in names and "path" not in kwargs:
-        return {**kwargs, "path": build_path(plan["path"])}
-    return kwargs
 
 
 def resolve(name_or_path: str | Path) -> Path:

@@ -20,6 +20,7 @@ from typing import Any
 
 import mujoco
 import numpy as np
+from mujoco import rollout
 
 from softsim import metrics
 from softsim.control import (
@@ -202,8 +203,9 @@ class Scene:
                     self.hole_radius = float(getattr(env, attr))
             if self.hole_radius is None and hasattr(env, "hole_diameter"):
                 self.hole_radius = 0.5 * float(env.hole_diameter)
-        rim = np.zeros(m.ngeom, dtype=bool)
-        if self.hole_radius is not None:
+        rim = np.array(["hole_ring" in _name(m, obj.mjOBJ_GEOM, g) for g in range(m.ngeom)])
+        rim &= self.env_geom
+        if self.hole_radius is not None and not rim.any():
             gp = self.to_hole(data.geom_xpos)
             rho = np.hypot(gp[:, 0], gp[:, 1])
             rim = (
@@ -227,43 +229,79 @@ class Scene:
         gain = m.actuator_gainprm[acts, 0]
         actuator = "length" if np.all(m.actuator_biasprm[acts, 1] < 0.0) else "tension"
         kp = float(np.mean(gain)) if actuator == "length" else 0.0
+        kv = float(np.mean(-m.actuator_biasprm[acts, 2])) if actuator == "length" else 0.0
         g_base = self.hole_from_world[:3, :3] @ m.opt.gravity
-        slide_kp = 0.0
-        load = 0.0
+        slide_kp = slide_kv = load = 0.0
+        slide_range = (-math.inf, math.inf)
         if not self.slide_locked:
-            slide_kp = float(m.actuator_gainprm[self.slide_actuator, 0])
+            a = self.slide_actuator
+            slide_kp = float(m.actuator_gainprm[a, 0])
+            slide_kv = float(-m.actuator_biasprm[a, 2])
             load = -self.carried_mass * float(g_base[2])
+            if m.actuator_ctrllimited[a]:
+                slide_range = (float(m.actuator_ctrlrange[a, 0]), float(m.actuator_ctrlrange[a, 1]))
         return SceneInfo(
             design=self.design,
             actuator=actuator,
             tendon_kp=kp,
+            tendon_kv=kv,
             rest_lengths=self.rest_lengths,
             ctrl_range=m.actuator_ctrlrange[acts].copy(),
             gravity_base=g_base,
             masses=self.masses,
             slide_kp=slide_kp,
+            slide_kv=slide_kv,
             slide_locked=self.slide_locked,
             slide_load=load,
+            slide_range=slide_range,
         )
 
 
+UPRIGHT_BASE_HEIGHT = 0.3
+"""Height of the arm base above the floor for the ``upright`` placement (m)."""
+
+
+def upright_frame(design: ArmDesign) -> np.ndarray:
+    """Hole-frame pose for an arm standing up (insertion along world +z, gravity along -z)."""
+    t = np.eye(4)
+    t[2, 3] = UPRIGHT_BASE_HEIGHT + design.total_length
+    return t
+
+
 def build_scene(scenario: Any) -> Scene:
-    """The compiled :class:`Scene` of a validated :class:`softsim.scenario.Scenario`."""
-    from softsim.mjcf import scene_spec
+    """The compiled :class:`Scene` of a validated :class:`softsim.scenario.Scenario`.
+
+    ``placement`` ``"vertical"`` and ``"horizontal"`` are ``softsim.mjcf.scene_spec``'s (insertion
+    downwards, gravity along the insertion axis; insertion horizontal, gravity across it);
+    ``"upright"`` stands the arm up (gravity against the insertion axis). Gravity is scaled to the
+    scenario's magnitude. A scenario without an environment gets the scene without the NESF, and a
+    free-space plan gets the arm without its slide (base fixed at insertion depth 0).
+    """
+    from softsim.mjcf import EnvironmentDesign, scene_spec
 
     ph = scenario.physics
+    env = scenario.environment
+    kwargs: dict[str, Any] = {}
+    if ph["placement"] == "upright":
+        kwargs["insertion_frame"] = upright_frame(scenario.arm)
+    else:
+        kwargs["placement"] = ph["placement"]
     spec = scene_spec(
         scenario.arm,
-        scenario.environment,
-        placement=ph["placement"],
+        env if env is not None else EnvironmentDesign(pipe=None),
         timestep=ph["timestep"],
         integrator=ph["integrator"],
         actuator=ph["actuator"],
+        **kwargs,
     )
     g = np.asarray(spec.option.gravity, float)
     norm = float(np.linalg.norm(g))
     direction = g / norm if norm > 0.0 else np.array([0.0, 0.0, -1.0])
     spec.option.gravity = (direction * ph["gravity"]).tolist()
+    if env is None:
+        nesf = spec.body("nesf")
+        if nesf is not None:
+            spec.delete(nesf)
     if scenario.free_space:
         act = spec.actuator("insertion")
         if act is not None:
@@ -271,6 +309,7 @@ def build_scene(scenario: Any) -> Scene:
         joint = spec.joint("insertion")
         if joint is not None:
             spec.delete(joint)
+    if env is None or scenario.free_space:
         for key in list(spec.keys):
             spec.delete(key)
     try:
@@ -278,7 +317,7 @@ def build_scene(scenario: Any) -> Scene:
     except ValueError as exc:
         raise SceneError(f"{scenario.source}: the scene does not compile: {exc}") from None
     model.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_AUTORESET)
-    return Scene.from_model(model, scenario.arm, scenario.environment, name=scenario.name)
+    return Scene.from_model(model, scenario.arm, env, name=scenario.name)
 
 
 class _Progress:
@@ -320,6 +359,57 @@ def measure(scene: Scene, data: mujoco.MjData) -> Measurement:
     tip = scene.to_hole(data.site_xpos[scene.tip_site])
     ins = 0.0 if scene.slide_locked else float(data.qpos[scene.slide_qpos])
     return Measurement(tip=tip, bending=bending, insertion=ins)
+
+
+class _Stepper:
+    """Steps the physics for one control tick in C, ramping the commands over its steps.
+
+    The commands rise at the controller's planned rates within the tick (``mujoco.rollout`` with
+    one control row per step), so a stiff length servo follows a moving plan without the force
+    steps a held (zero-order-hold) command would give.
+    """
+
+    def __init__(self, scene: Scene, nstep: int) -> None:
+        m = scene.model
+        self.model, self.nstep = m, nstep
+        self.spec = int(mujoco.mjtState.mjSTATE_FULLPHYSICS)
+        size = mujoco.mj_stateSize(m, self.spec)
+        self.state0 = np.zeros((1, size))
+        self.warm0 = np.zeros((1, m.nv))
+        self.ctrl = np.zeros((1, nstep, m.nu))
+        self.out_state = np.zeros((1, nstep, size))
+        self.out_sensor = np.zeros((1, nstep, m.nsensordata))
+        self.ramp = (np.arange(nstep) * float(m.opt.timestep))[:, None]
+        self.acts = scene.tendon_actuators
+        self.slide = scene.slide_actuator
+        self.lo, self.hi = m.actuator_ctrlrange[:, 0], m.actuator_ctrlrange[:, 1]
+        self.limited = m.actuator_ctrllimited.astype(bool)
+
+    def step(self, data: mujoco.MjData, cmd: Any) -> None:
+        if cmd.tendon_rate is None and not cmd.slide_rate:
+            mujoco.mj_step(self.model, data, nstep=self.nstep)
+            return
+        rows = self.ctrl[0]
+        rows[:] = data.ctrl
+        if cmd.tendon_rate is not None:
+            rows[:, self.acts] += self.ramp * cmd.tendon_rate
+        if cmd.slide is not None and cmd.slide_rate:
+            rows[:, self.slide] += self.ramp[:, 0] * cmd.slide_rate
+        np.copyto(rows, np.clip(rows, self.lo, self.hi), where=self.limited)
+        mujoco.mj_getState(self.model, data, self.state0[0], self.spec)
+        self.warm0[0] = data.qacc_warmstart
+        rollout.rollout(
+            [self.model],
+            [data],
+            self.state0,
+            self.ctrl,
+            nstep=self.nstep,
+            skip_checks=True,
+            initial_warmstart=self.warm0,
+            state=self.out_state,
+            sensordata=self.out_sensor,
+        )
+        data.ctrl[:] = rows[-1]
 
 
 def _warning_counts(data: mujoco.MjData) -> list[int]:
@@ -367,7 +457,6 @@ def run(
         raise InputError(f"record_rate: expected a positive number of Hz, got {record_rate!r}")
     m = scene.model
     data = mujoco.MjData(m)
-    mujoco.mj_forward(m, data)
     dt = float(m.opt.timestep)
     steps_per_tick = max(1, round(1.0 / (controller.rate * dt)))
     tick = steps_per_tick * dt
@@ -377,6 +466,11 @@ def run(
         raise InputError(f"duration: expected a positive number of seconds, got {duration!r}")
     n_ticks = math.ceil(total / tick - 1e-9)
     controller.prepare(scene.info(), plan)
+    first = controller.command(0.0, None)
+    data.ctrl[scene.tendon_actuators] = first.tendons
+    if first.slide is not None:
+        data.ctrl[scene.slide_actuator] = first.slide
+    mujoco.mj_forward(m, data)
 
     rec: dict[str, list[Any]] = {
         k: []
@@ -402,6 +496,7 @@ def run(
     acts, tendons = scene.tendon_actuators, scene.tendons
     status, stop_time, stop_reason = "completed", None, None
     warnings0 = _warning_counts(data)
+    stepper = _Stepper(scene, steps_per_tick)
     label = f"softsim run {scene.name} ({controller.name})"
     bar = _Progress(label, total, progress)
 
@@ -426,7 +521,7 @@ def run(
         data.ctrl[acts] = cmd.tendons
         if cmd.slide is not None:
             data.ctrl[scene.slide_actuator] = cmd.slide
-        mujoco.mj_step(m, data, nstep=steps_per_tick)
+        stepper.step(data, cmd)
         warn = _warning_counts(data)
         if warn != warnings0 or not np.isfinite(data.qacc).all():
             bad = [
@@ -567,4 +662,25 @@ def run_scenario(
         progress=progress,
         scenario=scenario,
     )
-    return traj, metrics.report(traj)
+    report = metrics.report(traj)
+    report["expectations"] = check_expectations(report, scenario.expect)
+    report["passed"] = report["status"] == "completed" and all(
+        e["ok"] for e in report["expectations"]
+    )
+    return traj, report
+
+
+def check_expectations(report: dict[str, Any], expect: dict[str, float]) -> list[dict[str, Any]]:
+    """The scenario's marks ([expect]) against a report: one entry per mark, ``ok`` or not.
+
+    A mark whose metric is missing (None: e.g. no hole crossing) is not met.
+    """
+    from softsim.scenario import EXPECT_KEYS
+
+    out = []
+    for key, limit in expect.items():
+        bound = EXPECT_KEYS[key]
+        value = report.get(key)
+        ok = value is not None and (value <= limit if bound == "max" else value >= limit)
+        out.append({"key": key, "bound": bound, "limit": limit, "value": value, "ok": bool(ok)})
+    return out

@@ -1,0 +1,213 @@
+"""``softsim run [SCENARIO]``: plan, simulate and score a scenario; write report, trajectory, CSV.
+
+Other commands may extend ``softsim run``: a callable appended to :data:`RUN_OPTIONS` adds options
+to its parser (it is called with the parser when the CLI is built), and one appended to
+:data:`AFTER_RUN` is called as ``hook(args, trajectory, out_dir, report)`` after the outputs are
+written (for example to render a video). A module in ``softsim/commands`` that registers such
+hooks at import time is imported before the parser is built.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+import tempfile
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from softsim.errors import InputError
+
+DEFAULT_SCENARIO = "pipe_crossing"
+RESULTS_DIR = Path("results")
+
+RUN_OPTIONS: list[Callable[[argparse.ArgumentParser], None]] = []
+"""Hooks that add options to the ``run`` parser."""
+AFTER_RUN: list[Callable[[argparse.Namespace, Any, Path, dict[str, Any]], None]] = []
+"""Hooks called after a run's outputs are written: ``hook(args, trajectory, out_dir, report)``."""
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``run`` sub-command."""
+    p = subparsers.add_parser(
+        "run",
+        help="run a scenario (default: the pipe crossing) and score it",
+        description="Plan a scenario with the kinematics, drive the MuJoCo model with a "
+        "controller, and measure how far the physics strays from the plan. Writes "
+        "DIR/report.json, DIR/trajectory.npz and DIR/timeseries.csv (default "
+        "results/<scenario>/) and prints a summary table; exits 1 when the run did not "
+        "complete or missed a mark of the scenario's [expect] table.",
+    )
+    p.add_argument(
+        "scenario",
+        nargs="?",
+        default=DEFAULT_SCENARIO,
+        help=f"scenario file or the name of a shipped one (default {DEFAULT_SCENARIO}; "
+        "see `softsim list`)",
+    )
+    p.add_argument(
+        "--controller",
+        choices=["open_loop", "compensated", "closed_loop"],
+        help="override the scenario's controller",
+    )
+    p.add_argument("--out", metavar="DIR", help="output folder (default results/<scenario>/)")
+    p.add_argument(
+        "--duration", metavar="S", help="simulated time in seconds (default: the whole plan)"
+    )
+    p.add_argument("--quiet", action="store_true", help="no progress line, no table")
+    for hook in RUN_OPTIONS:
+        hook(p)
+    p.set_defaults(func=handle)
+
+
+def _duration(value: str | None) -> float | None:
+    if value is None:
+        return None
+    try:
+        d = float(value)
+    except ValueError:
+        raise InputError(f"--duration: expected a number of seconds, got {value!r}") from None
+    if not math.isfinite(d) or d <= 0.0:
+        raise InputError(f"--duration: expected a positive number of seconds, got {value!r}")
+    return d
+
+
+def _atomic_write(path: Path, write: Callable[[Any], None], mode: str = "w") -> None:
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        kwargs: dict[str, Any] = {"newline": ""} if "b" not in mode else {}
+        with os.fdopen(fd, mode, **kwargs) as fh:
+            write(fh)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def write_report(report: dict[str, Any], path: Path) -> None:
+    """``report.json`` through a temporary file and a rename."""
+    _atomic_write(path, lambda fh: fh.write(json.dumps(report, indent=2) + "\n"))
+
+
+def write_timeseries(traj: Any, path: Path) -> None:
+    """``timeseries.csv``: one row per recorded sample, SI units in the column names."""
+    import numpy as np
+
+    from softsim import metrics
+
+    shape = metrics.shape_errors(traj)
+    per_shape = shape.get("per_sample_max")
+    names = traj.meta.get("tendon_names") or [
+        f"tendon_{i}" for i in range(traj.tendon_tension.shape[1])
+    ]
+    header = (
+        [
+            "time_s",
+            "tip_x_m",
+            "tip_y_m",
+            "tip_z_m",
+            "ref_x_m",
+            "ref_y_m",
+            "ref_z_m",
+            "tip_error_m",
+            "shape_error_max_m",
+            "insertion_m",
+            "insertion_reference_m",
+            "state",
+        ]
+        + [f"{n}_tension_N" for n in names]
+        + [f"{n}_length_m" for n in names]
+    )
+    err = traj.tip_error
+
+    def write(fh: Any) -> None:
+        w = csv.writer(fh)
+        w.writerow(header)
+        for i in range(traj.n_samples):
+            row = [f"{traj.time[i]:.6f}"]
+            row += [f"{v:.9g}" for v in traj.tip_position[i]]
+            row += [f"{v:.9g}" for v in traj.tip_reference[i]]
+            row.append(f"{err[i]:.9g}")
+            row.append("" if per_shape is None else f"{per_shape[i]:.9g}")
+            row.append(f"{traj.insertion[i]:.9g}")
+            row.append(f"{traj.insertion_reference[i]:.9g}")
+            row.append(str(traj.state[i]))
+            row += [f"{v:.6g}" for v in np.asarray(traj.tendon_tension[i])]
+            row += [f"{v:.9g}" for v in np.asarray(traj.tendon_length[i])]
+            w.writerow(row)
+
+    _atomic_write(path, write)
+
+
+TABLE = (
+    ("status", "status", ""),
+    ("controller", "controller", ""),
+    ("tip_error_final_mm", "tip error at the targets, worst (mm)", ".3f"),
+    ("tip_error_rms_mm", "tip error RMS (mm)", ".3f"),
+    ("tip_error_max_mm", "tip error max (mm)", ".3f"),
+    ("shape_error_max_mm", "shape error max (mm)", ".3f"),
+    ("shape_error_rms_mm", "shape error RMS (mm)", ".3f"),
+    ("path_deviation_body_max_mm", "body deviation from the path, max (mm)", ".3f"),
+    ("hole_clearance_min_mm", "hole clearance, min (mm)", ".3f"),
+    ("nesf_contacts", "contact records with the NESF", "d"),
+    ("nesf_penetration_max_mm", "NESF penetration, max (mm)", ".3f"),
+    ("hole_rim_contacts", "contact records on the hole rim", "d"),
+    ("tendon_tension_max_N", "tendon tension, max (N)", ".1f"),
+    ("tendon_slack_events", "tendon slack events", "d"),
+    ("sim_time_s", "simulated time (s)", ".2f"),
+    ("realtime_factor", "real-time factor (x)", ".1f"),
+    ("plan_time_s", "plan time (s)", ".4f"),
+)
+
+
+def format_table(report: dict[str, Any]) -> str:
+    """The printed summary: one metric per line, units in the labels."""
+    width = max(len(label) for _, label, _ in TABLE)
+    lines = [f"softsim run {report.get('scenario')}"]
+    for key, label, fmt in TABLE:
+        value = report.get(key)
+        text = "n/a" if value is None else (format(value, fmt) if fmt else str(value))
+        lines.append(f"  {label:<{width}}  {text}")
+    at = report.get("tip_error_at_targets_mm") or []
+    if len(at) > 1:
+        lines.append(
+            f"  {'tip error at each target (mm)':<{width}}  " + ", ".join(f"{v:.3f}" for v in at)
+        )
+    for e in report.get("expectations", []):
+        mark = "ok" if e["ok"] else "MISSED"
+        op = "<=" if e["bound"] == "max" else ">="
+        lines.append(f"  expect {e['key']} {op} {e['limit']:g}: {e['value']}  {mark}")
+    return "\n".join(lines)
+
+
+def handle(args: argparse.Namespace) -> int:
+    """Handler: run the scenario, write the outputs, print the table; 0 if it met its marks."""
+    from softsim import scenario as scenario_module
+    from softsim.sim.run import run_scenario
+
+    sc = scenario_module.load(args.scenario)
+    duration = _duration(args.duration)
+    out = Path(args.out) if args.out else RESULTS_DIR / sc.name
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(f"--out: cannot create {out}: {exc.strerror}") from None
+    if not os.access(out, os.W_OK):
+        raise InputError(f"--out: {out} is not writable")
+    traj, report = run_scenario(
+        sc, controller=args.controller, duration=duration, progress=not args.quiet
+    )
+    traj.save(out / "trajectory.npz")
+    write_timeseries(traj, out / "timeseries.csv")
+    write_report(report, out / "report.json")
+    if not args.quiet:
+        print(format_table(report))
+        print(f"  wrote {out}/report.json, trajectory.npz, timeseries.csv")
+    for hook in AFTER_RUN:
+        hook(args, traj, out, report)
+    sys.stdout.flush()
+    return 0 if report.get("passed") else 1
