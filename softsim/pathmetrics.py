@@ -125,6 +125,7 @@ def path_following_metrics(
     outer_radius: float,
     clearance: Clearance,
     steps: Sequence[int] | None = None,
+    u: np.ndarray | None = None,
 ) -> dict[str, float | int | bool]:
     """SPEC 7 metrics of a path-following run.
 
@@ -137,6 +138,7 @@ def path_following_metrics(
         outer_radius: arm outer radius r_out (m).
         clearance: entry hole and pipe.
         steps: indices of the evaluated steps (default: all).
+        u: ``(K+1,)`` reference arc length per step, for ``collision_free_until_u_m``.
     Returns:
         dict with unit-suffixed keys.
     """
@@ -181,17 +183,33 @@ def path_following_metrics(
     out["hole_clearance_min_m"] = clearance.hole_radius - outer_radius - rho_max
     flat = pts.reshape(-1, 3)
     front = front_mask(flat, clearance)
+    per_sample = pts.shape[1] * pts.shape[2]
+    step_of = np.repeat(np.arange(len(pts)), per_sample)
+    pipe_step = np.full(len(pts), clearance.pipe_radius - outer_radius)
     if np.any(front):
         dpipe = path.distance(flat[front], extended=False)
         pc = clearance.pipe_radius - outer_radius - dpipe
+        np.minimum.at(pipe_step, step_of[front], pc)
         j = int(np.argmin(pc))
-        step_of = np.repeat(steps_arr, pts.shape[1] * pts.shape[2])[front]
         out["pipe_clearance_min_m"] = float(pc[j])
-        out["pipe_clearance_min_depth_m"] = float(depth[step_of[j]])
+        out["pipe_clearance_min_depth_m"] = float(depth[steps_arr[step_of[front][j]]])
+        # deviation of the part inside the environment (in front of the wall) only
+        out["inside_deviation_max_m"] = float(dpipe.max())
     else:
         out["pipe_clearance_min_m"] = clearance.pipe_radius - outer_radius
         out["pipe_clearance_min_depth_m"] = float(depth[0])
+        out["inside_deviation_max_m"] = 0.0
+    hole_step = clearance.hole_radius - outer_radius - np.where(np.isnan(rho), 0.0, rho)
     out["collision_free"] = bool(
         out["hole_clearance_min_m"] > 0.0 and out["pipe_clearance_min_m"] > 0.0
     )
+    hit = np.nonzero((hole_step <= 0.0) | (pipe_step <= 0.0))[0]
+    if u is not None:
+        uu = np.asarray(u, float)
+        # arc length of the last evaluated step before the first collision
+        if hit.size == 0:
+            out["collision_free_until_u_m"] = float(uu[-1])
+        else:
+            first = int(hit[0])
+            out["collision_free_until_u_m"] = float(uu[steps_arr[first - 1]]) if first else 0.0
     return out

@@ -538,6 +538,71 @@ class Path:
         assert self._poly is not None and self._poly_s is not None
         return self._poly_s, self._poly, self._tree
 
+    def _poly_project(self, x: np.ndarray) -> tuple[np.ndarray, ...]:
+        """Projection onto the dense polyline of [0, length]: s, foot point, chord unit, dist."""
+        ps, poly, tree = self._polyline()
+        nv = len(poly)
+        k = min(3, nv)
+        _, idx = tree.query(x, k=k)
+        idx = np.asarray(idx).reshape(len(x), k)
+        a = np.concatenate([np.maximum(idx - 1, 0), idx], axis=1)  # chord starts
+        b = np.minimum(a + 1, nv - 1)
+        pa, pb = poly[a], poly[b]
+        ab = pb - pa
+        L2 = np.einsum("mkj,mkj->mk", ab, ab)
+        rel = x[:, None, :] - pa
+        lam = np.clip(np.einsum("mkj,mkj->mk", rel, ab) / np.where(L2 > 0, L2, 1.0), 0.0, 1.0)
+        proj = pa + lam[..., None] * ab
+        diff = x[:, None, :] - proj
+        d2 = np.einsum("mkj,mkj->mk", diff, diff)
+        best = np.argmin(d2, axis=1)
+        rows = np.arange(len(x))
+        ia, ib, lb = a[rows, best], b[rows, best], lam[rows, best]
+        s = ps[ia] + lb * (ps[ib] - ps[ia])
+        chord = ab[rows, best]
+        tan = chord / np.linalg.norm(chord, axis=1, keepdims=True)
+        return s, proj[rows, best], tan, np.sqrt(d2[rows, best])
+
+    def _extend(
+        self, x: np.ndarray, s: np.ndarray, foot: np.ndarray, tan: np.ndarray, dist: np.ndarray
+    ) -> tuple[np.ndarray, ...]:
+        """Replace the result by the straight extensions (axis before E, ray past the end)."""
+        ub = np.minimum(x[:, 2], 0.0)
+        db = np.sqrt(x[:, 0] ** 2 + x[:, 1] ** 2 + (x[:, 2] - ub) ** 2)
+        ua = np.maximum((x - self._end_point) @ self._end_t, 0.0)
+        foot_a = self._end_point + ua[:, None] * self._end_t
+        da = np.linalg.norm(x - foot_a, axis=1)
+        use_b = (db < dist) & (ub < 0.0)
+        use_a = (da < np.where(use_b, db, dist)) & (ua > 0.0)
+        foot_b = np.zeros_like(x)
+        foot_b[:, 2] = ub
+        s = np.where(use_b, ub, np.where(use_a, self.length + ua, s))
+        dist = np.where(use_b, db, np.where(use_a, da, dist))
+        foot = np.where(use_b[:, None], foot_b, np.where(use_a[:, None], foot_a, foot))
+        tan = np.where(use_b[:, None], [0.0, 0.0, 1.0], np.where(use_a[:, None], self._end_t, tan))
+        return s, foot, tan, dist
+
+    @staticmethod
+    def _as_points(points: object) -> np.ndarray:
+        x = np.asarray(points, dtype=float)
+        if x.shape[-1:] != (3,):
+            raise InputError(f"points: expected shape (m, 3), got {x.shape}")
+        return x.reshape(-1, 3)
+
+    def project(
+        self, points: np.ndarray | Sequence[Sequence[float]], extended: bool = True
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Fast closest points on the dense polyline, for solvers that call it in a loop.
+
+        Like :meth:`closest` without the refinement onto the exact curve (the polyline of
+        5000 samples/m lies within kappa h^2 / 8 < 1e-7 m of the curve for kappa < 25 1/m).
+        Returns ``s, foot, tangent, dist``: parameter, closest point ``(m, 3)``, unit tangent
+        ``(m, 3)`` there and distance.
+        """
+        x = self._as_points(points)
+        out = self._poly_project(x)
+        return self._extend(x, *out) if extended else out
+
     def closest(
         self, points: np.ndarray | Sequence[Sequence[float]], extended: bool = True
     ) -> tuple[np.ndarray, np.ndarray]:
@@ -553,27 +618,8 @@ class Path:
         Returns:
             ``s, dist``, each ``(m,)``.
         """
-        x = np.asarray(points, dtype=float)
-        if x.shape[-1:] != (3,):
-            raise InputError(f"points: expected shape (m, 3), got {x.shape}")
-        x = x.reshape(-1, 3)
-        ps, poly, tree = self._polyline()
-        nv = len(poly)
-        k = min(3, nv)
-        _, idx = tree.query(x, k=k)
-        idx = np.asarray(idx).reshape(len(x), k)
-        a = np.concatenate([np.maximum(idx - 1, 0), idx], axis=1)  # chord starts
-        b = np.minimum(a + 1, nv - 1)
-        pa, pb = poly[a], poly[b]
-        ab = pb - pa
-        L2 = np.einsum("mkj,mkj->mk", ab, ab)
-        rel = x[:, None, :] - pa
-        lam = np.clip(np.einsum("mkj,mkj->mk", rel, ab) / np.where(L2 > 0, L2, 1.0), 0.0, 1.0)
-        proj = pa + lam[..., None] * ab
-        d2 = np.einsum("mkj,mkj->mk", x[:, None, :] - proj, x[:, None, :] - proj)
-        best = np.argmin(d2, axis=1)
-        rows = np.arange(len(x))
-        s = ps[a[rows, best]] + lam[rows, best] * (ps[b[rows, best]] - ps[a[rows, best]])
+        x = self._as_points(points)
+        s, _, _, _ = self._poly_project(x)
         # two Gauss-Newton steps onto the exact curve (kept only where they get closer)
         c = self.points(s)
         dist = np.linalg.norm(x - c, axis=1)
@@ -586,18 +632,7 @@ class Path:
             c = np.where(better[:, None], c_new, c)
             dist = np.where(better, d_new, dist)
         if extended:
-            # axis before E: C(u) = (0, 0, u), u <= 0
-            ub = np.minimum(x[:, 2], 0.0)
-            db = np.sqrt(x[:, 0] ** 2 + x[:, 1] ** 2 + (x[:, 2] - ub) ** 2)
-            # ray past the end
-            ua = np.maximum((x - self._end_point) @ self._end_t, 0.0)
-            da = np.linalg.norm(x - self._end_point - ua[:, None] * self._end_t, axis=1)
-            use_b = (db < dist) & (ub < 0.0)
-            s = np.where(use_b, ub, s)
-            dist = np.where(use_b, db, dist)
-            use_a = (da < dist) & (ua > 0.0)
-            s = np.where(use_a, self.length + ua, s)
-            dist = np.where(use_a, da, dist)
+            s, _, _, dist = self._extend(x, s, c, np.zeros_like(x), dist)
         return s, dist
 
     def distance(

@@ -587,8 +587,10 @@ def follow(
         force_head: run "head" even with unequal segment lengths (inexact; for comparison).
         metric_samples: body samples per segment for the metrics (SPEC 7.3: 31).
         metric_stride: evaluate the body metrics at every this many steps and at the last.
-        options: method options: "ftl": ``samples`` (per segment, 16), ``iterations`` (8);
-            "clearance": ``margin`` (m, 0.5 mm), ``samples``, ``smoothness``.
+        options: method options. "ftl": ``samples`` per segment (16), ``iterations`` (8).
+            "clearance": ``margin`` (m, default 0.5 mm: the clearance the optimiser keeps),
+            ``samples`` per segment (31), ``smoothness`` (0.05: weight of the jump penalty),
+            ``entry_weight`` (2.0: weight of the entry offset), ``iterations`` (50, per SLSQP).
     Returns:
         :class:`TractionPlan`; check ``plan.status``.
     Raises:
@@ -667,6 +669,7 @@ def _build_plan(
     rows = len(run.depth)
     w = np.asarray(run.w, dtype=float).reshape(rows, ctx.n, 2)
     theta = np.hypot(w[..., 0], w[..., 1])
+    theta = np.where(theta < 1e-13, 0.0, theta)  # round-off of a straight segment
     phi = np.where(theta > 0.0, np.arctan2(w[..., 1], w[..., 0]), 0.0)
     config = np.stack([theta, phi], axis=-1)
     depth = np.asarray(run.depth, dtype=float)
@@ -709,6 +712,7 @@ def _build_plan(
         design.outer_radius,
         clearance,
         steps,
+        u,
     )
     st = plan.solve_time_s[1:]
     plan.metrics["solve_time_mean_s"] = float(st.mean()) if st.size else 0.0

@@ -227,3 +227,74 @@ def test_bad_arguments() -> None:
         follow(P.straight(0.3), method="clearance", clearance=Clearance(pipe_radius=0.01))
     with pytest.raises(TractionError, match="options"):
         follow(P.straight(0.3), method="head", margin=0.001)
+
+
+def _bending(plan) -> np.ndarray:
+    th, ph = plan.config[..., 0], plan.config[..., 1]
+    return np.stack([th * np.cos(ph), th * np.sin(ph)], axis=-1)
+
+
+@pytest.fixture(scope="module")
+def entry_arc_plans() -> dict:
+    # SPEC 8.8 lead table, no lead: R = 0.3 m arc of 0.45 m starting at E. Head traction
+    # crosses the entry plane 6.65 mm off the axis (hole clearance -4.15 mm) and strays 13 mm.
+    path = P.arc(0.3, 0.45 / 0.3)
+    return {m: follow(path, method=m, du=0.01) for m in ("head", "ftl", "clearance")}
+
+
+def test_clearance_keeps_clear_where_head_traction_collides(entry_arc_plans: dict) -> None:
+    head, plan = entry_arc_plans["head"], entry_arc_plans["clearance"]
+    assert head.metrics["hole_clearance_min_m"] < -4.0 * MM
+    assert not head.metrics["collision_free"]
+    assert plan.status == "completed" and plan.method == "clearance"
+    m = plan.metrics
+    assert m["collision_free"]
+    assert m["tip_error_max_m"] < 1e-9
+    np.testing.assert_allclose(plan.tip[-1], plan.path.end_point, atol=1e-9)
+    # check independently with 4x denser body samples: entry plane crossing inside the hole
+    # (r_hole - r_out = 2.5 mm) and every point in front of the wall inside the pipe (12.5 mm)
+    pts, _ = plan.body(None, m=121)
+    flat = pts.reshape(len(pts), -1, 3)
+    for step_pts in flat:
+        z = step_pts[:, 2]
+        i = np.nonzero((z[:-1] <= 0.0) & (z[1:] > 0.0))[0]
+        for j in i:
+            lam = -z[j] / (z[j + 1] - z[j])
+            cross = step_pts[j] + lam * (step_pts[j + 1] - step_pts[j])
+            assert math.hypot(cross[0], cross[1]) < 2.5 * MM
+        front = step_pts[z > 0.0]
+        if len(front):
+            assert plan.path.distance(front, extended=False).max() < 12.5 * MM
+    # continuous between steps: no bending vector jumps by more than 0.1 rad per 10 mm
+    assert np.abs(np.diff(_bending(plan), axis=0)).max() < 0.1
+    assert np.all(plan.config[..., 0] <= plan.design.theta_max)
+
+
+def test_clearance_says_when_no_plan_keeps_clear() -> None:
+    # a pipe only 1 mm wider than the arm on each side around a curved path
+    plan = follow(
+        P.arc(0.3, 0.45 / 0.3), method="clearance", du=0.01, clearance=Clearance(pipe_radius=0.0135)
+    )
+    assert plan.status == "no_clearance"
+    assert plan.stop_step is not None and plan.steps == plan.stop_step - 1
+    assert "no plan keeps the arm clear" in plan.message and "u = " in plan.message
+    # what was planned before the stop is clear
+    assert plan.metrics["collision_free"]
+
+
+def test_clearance_on_a_straight_path_is_exact() -> None:
+    plan = follow(P.straight(0.3), method="clearance", du=0.01)
+    assert plan.status == "completed"
+    assert plan.metrics["body_deviation_max_m"] < 1e-9
+    np.testing.assert_allclose(plan.depth, plan.u, atol=1e-9)
+
+
+def test_ftl_is_a_whole_body_least_squares_baseline(entry_arc_plans: dict) -> None:
+    head, ftl = entry_arc_plans["head"], entry_arc_plans["ftl"]
+    assert ftl.status == "completed" and ftl.method == "ftl"
+    assert ftl.metrics["tip_error_max_m"] < 1e-9
+    # it minimises the squared distance of the whole body to the extended path each step
+    assert ftl.metrics["body_deviation_rms_m"] < head.metrics["body_deviation_rms_m"]
+    assert ftl.metrics["body_deviation_max_m"] < head.metrics["body_deviation_max_m"]
+    straight = follow(P.straight(0.2), method="ftl", du=0.01)
+    assert straight.metrics["body_deviation_max_m"] < 1e-9
