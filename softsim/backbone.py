@@ -24,7 +24,6 @@ from dataclasses import dataclass, field
 from functools import cache
 
 import numpy as np
-from scipy import optimize, special
 
 from softsim.errors import SoftsimError
 
@@ -318,6 +317,8 @@ def _newton(
 
 def _cb_closed_form(target: np.ndarray, length: float, sign: int) -> tuple[float, float, float]:
     """SPEC 4.2: (a1, a2, b0) of the planar two-mode CB backbone through the target."""
+    from scipy import optimize, special  # imported on first use: slow to import
+
     x, y, z = (float(v) for v in target)
     rho = math.hypot(x, y)
     b0 = math.atan2(y, x) if rho > 0.0 else 0.0
@@ -374,6 +375,8 @@ def solve_tip(
     Raises:
         BackboneError: no coefficients of this family put the tip on the target.
     """
+    from scipy import optimize  # imported on first use: slow to import
+
     mode_set = check_mode_set(mode_set)
     p = np.asarray(target, float)
     x, y, z = (float(v) for v in p)

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import sys
 import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
@@ -29,8 +30,6 @@ from functools import cached_property
 from typing import Any, ClassVar
 
 import numpy as np
-from scipy import optimize
-from scipy.linalg import lapack
 
 from softsim import kinematics as kin
 from softsim.backbone import (
@@ -44,6 +43,37 @@ from softsim.design import ArmDesign
 from softsim.errors import InputError, SoftsimError
 
 DEFAULT_DESIGN = ArmDesign()
+
+
+def _optimize():
+    """scipy.optimize, imported on first use: the fast path does not need it, and importing it
+    costs more than a thousand solves (it matters for a one-shot ``softsim ik``)."""
+    from scipy import optimize
+
+    return optimize
+
+
+def _dense_step(jac: list[list[float]], f: list[float]) -> list[float] | None:
+    """Solve jac @ step = f (LAPACK gesv), None if singular.
+
+    Uses scipy's LAPACK binding when scipy.linalg is already loaded (half the call overhead of
+    numpy.linalg.solve, which wraps the same routine); otherwise numpy, so that a single solve
+    does not pay scipy's import time.
+    """
+    lapack = sys.modules.get("scipy.linalg.lapack")
+    if lapack is not None:
+        _, _, sol, info = lapack.dgesv(jac, f)
+        if info != 0:
+            return None
+        step = sol.tolist()
+    else:
+        try:
+            step = np.linalg.solve(jac, f).tolist()
+        except np.linalg.LinAlgError:
+            return None
+    return step if all(math.isfinite(v) for v in step) else None
+
+
 EXTRA_KEYS = ("a3", "a4", "a5", "a6")
 POSTURE_KEYS = (
     "mode_set",
@@ -340,7 +370,9 @@ def fit_1c(
             vals = [h(float(s)) for s in grid]
             for k in range(len(grid) - 1):
                 if vals[k] <= 0.0 < vals[k + 1] or vals[k] >= 0.0 > vals[k + 1]:
-                    found.append(optimize.brentq(h, float(grid[k]), float(grid[k + 1]), xtol=1e-15))
+                    found.append(
+                        _optimize().brentq(h, float(grid[k]), float(grid[k + 1]), xtol=1e-15)
+                    )
         else:
             lo = s_a + 0.5 * seg_len
             for _ in range(60):
@@ -353,7 +385,7 @@ def fit_1c(
                     break
                 hi = min(hi + 0.25 * seg_len, s_max)
             if h(lo) <= 0.0 <= h(hi):
-                found.append(optimize.brentq(h, lo, hi, xtol=1e-15))
+                found.append(_optimize().brentq(h, lo, hi, xtol=1e-15))
         if not found:
             raise _AttemptError(
                 f"1-C: segment {i + 1} finds no node on the backbone before s_max = {s_max:.4f} m",
@@ -744,12 +776,8 @@ def _newton_single(
     norm = max(abs(v) for v in f)
     it = 0
     while norm > NEWTON_TOL and it < max_iter:
-        # LAPACK directly: numpy.linalg.solve's wrapper costs twice the 5x5 solve itself.
-        _, _, sol, info = lapack.dgesv(jac, f)
-        if info != 0:
-            break
-        step = sol.tolist()
-        if not all(math.isfinite(v) for v in step):
+        step = _dense_step(jac, f)
+        if step is None:
             break
         lam = 1.0
         accepted = False
@@ -877,7 +905,7 @@ def _closure_scan(p: np.ndarray, design: ArmDesign, evaluate: Callable, finish: 
         return evaluate(big_l)[0]
 
     try:
-        root = optimize.brentq(g_only, a, b, xtol=1e-15)
+        root = _optimize().brentq(g_only, a, b, xtol=1e-15)
         g, bb, fit = evaluate(root)
     except (_AttemptError, BackboneError) as exc:
         raise _AttemptError(
@@ -1309,7 +1337,7 @@ def _optimise(p: np.ndarray, design: ArmDesign, post: Posture, opts: _Options) -
 
     start = post.extra[0] if (knob == "a3" and post.extra) else (post.b1 if knob == "b1" else 0.0)
     ref = solve_at(start)
-    res = optimize.minimize_scalar(
+    res = _optimize().minimize_scalar(
         cost, bounds=opts.bounds, method="bounded", options={"xatol": 1e-5}
     )
     best = solve_at(float(res.x))
@@ -1469,7 +1497,7 @@ def fit_1p(backbone: Any, lengths: Sequence[float], target: np.ndarray | None = 
                 ]
             )
 
-        ls = optimize.least_squares(
+        ls = _optimize().least_squares(
             res, [s_prev + 0.5 * seg_len, s_prev + seg_len], method="lm", xtol=1e-15, ftol=1e-15
         )
         sm, se = (float(v) for v in ls.x)
