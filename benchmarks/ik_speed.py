@@ -81,8 +81,14 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     design = ArmDesign()
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
-    for t in PAPER_TARGETS:  # warm caches (quadrature rules, imports)
+    # Warm up: quadrature rules, and scipy (imported lazily by softsim.ik; once loaded, the fast
+    # path calls LAPACK through scipy, which is cheaper per call than numpy.linalg.solve).
+    import scipy.linalg.lapack
+    import scipy.optimize  # noqa: F401
+
+    for t in PAPER_TARGETS:
         ik.solve(t)
+        ik.solve(t, b1=0.5)
 
     rows = []
     for t in PAPER_TARGETS:
@@ -116,6 +122,9 @@ def main(argv: list[str] | None = None) -> int:
     t0 = time.perf_counter()
     ik.solve_batch(targets)
     batch_s = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    ik.solve_batch(targets[batch.ok])
+    batch_ok_s = time.perf_counter() - t0
 
     line = ik.solve_path(ik.line_targets((0.4, 0.3, 0.4), (0.4, 0.3, 0.2)))
     arc = ik.solve_path(ik.arc_targets(0.5, 0.3, math.atan2(0.3, 0.4), math.pi / 2))
@@ -168,6 +177,11 @@ def main(argv: list[str] | None = None) -> int:
         f"{batch_s / args.n * 1e6:.1f} us |"
     )
     out.append(f"| solve_batch solved | {int(batch.ok.sum())} / {args.n} |")
+    n_ok = int(batch.ok.sum())
+    out.append(
+        f"| solve_batch, the {n_ok} solvable only (ms total / per target) | {ms(batch_ok_s)} / "
+        f"{batch_ok_s / n_ok * 1e6:.1f} us |"
+    )
     out.append(f"| lazy shape metrics per solution (ms) | {ms(metrics_s)} |")
     out.append("")
     out.append(
@@ -202,6 +216,10 @@ def main(argv: list[str] | None = None) -> int:
     out.append(
         f"| softsim.ik.solve_batch (per target, refusals included) | "
         f"{batch_s / args.n * 1e3:.3f} ms | {(batch_s / args.n) / med:.2f}x |"
+    )
+    out.append(
+        f"| softsim.ik.solve_batch (per solvable target) | "
+        f"{batch_ok_s / n_ok * 1e3:.3f} ms | {(batch_ok_s / n_ok) / med:.2f}x |"
     )
     text = "\n".join(out) + "\n"
     sys.stdout.write(text)
