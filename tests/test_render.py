@@ -229,12 +229,12 @@ def test_overlay_colours_appear_where_the_geometry_projects(replay: Replay) -> N
             assert not colour_near(off, col, row, path_rgb)
             checked += 1
     assert checked == 6
-    # the translucent ghost tints the pixels beside the arm where the planned discs project
+    # the translucent green ghost tints the pixels beside the arm where the planned discs project
     ghost_mid = T[:3, :3] @ (replay.trajectory.backbone_planned[-1, 4]) + T[:3, 3]
     col, row = project(ghost_mid, width, height)
-    r0, c0 = round(row), round(col)
-    assert on[r0, c0, 2] - off[r0, c0, 2] > 15  # bluer
-    assert int(on[r0, c0, 2]) - int(on[r0, c0, 0]) > int(off[r0, c0, 2]) - int(off[r0, c0, 0])
+    on_px, off_px = on[round(row), round(col)].astype(int), off[round(row), round(col)].astype(int)
+    assert on_px[1] - off_px[1] > 15  # greener
+    assert on_px[1] - on_px[0] > off_px[1] - off_px[0] + 15
     # the target sphere is drawn in its colour at the end of the path
     target_rgb = tuple(round(255 * c) for c in style.target_rgba[:3])
     col, row = project(T[:3, :3] @ TARGET_HOLE + T[:3, 3], width, height)

@@ -1,11 +1,19 @@
-"""``softsim render TRAJECTORY.npz -o FILE.mp4``: replay a saved run into a video (and stills)."""
+"""``softsim render TRAJECTORY.npz -o FILE.mp4``: replay a saved run into a video (and stills).
+
+Importing this module also adds ``--render`` (and ``--render-dir``) to ``softsim run`` through
+its :data:`softsim.commands.run.RUN_OPTIONS` / :data:`~softsim.commands.run.AFTER_RUN` hooks: after
+the run's outputs are written, ``renders/<scenario>.mp4`` (1280x720, the overview beside the end
+camera), its stills (first, closest approach to the hole rim, last) and the plots are made.
+"""
 
 from __future__ import annotations
 
 import argparse
 import sys
 from pathlib import Path
+from typing import Any
 
+from softsim.commands import run as run_command
 from softsim.errors import InputError
 
 
@@ -92,18 +100,10 @@ def run(args: argparse.Namespace) -> int:
     renderer = options.renderer(model)
     try:
         if not args.no_video:
-            total = len(replay.frame_times(options.fps, options.speed))
-            show = sys.stderr.isatty()
-
-            def progress(done: int, n: int) -> None:
-                if show and (done == n or done % 10 == 0):
-                    print(f"\rrendering frame {done}/{n}", end="", file=sys.stderr, flush=True)
-
+            progress = _progress_printer("rendering")
             result = render_video(replay, output, options, renderer=renderer, progress=progress)
-            if show:
-                print(file=sys.stderr)
             print(
-                f"wrote {result.path} ({total} frames, {result.width}x{result.height}, "
+                f"wrote {result.path} ({result.frames} frames, {result.width}x{result.height}, "
                 f"{options.fps:g} frames/s, rendered at {result.frames_per_second:.1f} frames/s)"
             )
         if stills:
@@ -114,3 +114,52 @@ def run(args: argparse.Namespace) -> int:
     finally:
         renderer.close()
     return 0
+
+
+def _progress_printer(label: str) -> Any:
+    show = sys.stderr.isatty()
+
+    def progress(done: int, total: int) -> None:
+        if show and (done == total or done % 10 == 0):
+            end = "\n" if done == total else ""
+            print(f"\r{label} frame {done}/{total}", end=end, file=sys.stderr, flush=True)
+
+    return progress
+
+
+def add_run_options(parser: argparse.ArgumentParser) -> None:
+    """``softsim run`` options: ``--render`` and ``--render-dir``."""
+    parser.add_argument(
+        "--render",
+        action="store_true",
+        help="also render renders/<scenario>.mp4 (1280x720, overview beside the end camera), "
+        "stills (first, closest approach to the hole rim, last) and plots",
+    )
+    parser.add_argument(
+        "--render-dir", default="renders", metavar="DIR", help="where --render writes"
+    )
+
+
+def after_run(args: argparse.Namespace, traj: Any, out_dir: Path, report: dict[str, Any]) -> None:
+    """``softsim run --render``: the run's video, stills and plots (see :func:`render_run`)."""
+    if not getattr(args, "render", False):
+        return
+    from softsim import scenario as scenario_module
+    from softsim.render import render_run
+    from softsim.sim.run import build_scene
+
+    model = build_scene(scenario_module.load(args.scenario)).model
+    result = render_run(traj, args.render_dir, model=model, progress=_progress_printer("rendering"))
+    video = result.video
+    print(
+        f"  wrote {video.path} ({video.frames} frames, {video.width}x{video.height}, "
+        f"{video.frames_per_second:.1f} frames/s rendered)"
+    )
+    for path in [*result.stills, *result.plots.values()]:
+        print(f"  wrote {path}")
+
+
+if add_run_options not in run_command.RUN_OPTIONS:
+    run_command.RUN_OPTIONS.append(add_run_options)
+if after_run not in run_command.AFTER_RUN:
+    run_command.AFTER_RUN.append(after_run)

@@ -73,6 +73,8 @@ class FrameRenderer:
             reflections, the model's own tessellation).
         shadows, multisamples: override the quality preset's choice.
         style: overlay colours and sizes.
+        tendon_lines: draw tendons as GL lines instead of MuJoCo's capsules (default: in the
+            fast preset).
     """
 
     def __init__(
@@ -85,6 +87,7 @@ class FrameRenderer:
         shadows: bool | None = None,
         multisamples: int | None = None,
         style: OverlayStyle | None = None,
+        tendon_lines: bool | None = None,
         max_geom: int = 6000,
     ) -> None:
         self.width = _dimension("width", width)
@@ -131,6 +134,13 @@ class FrameRenderer:
         )
         self.drawer = OverlayDrawer(style)
         self._line_px = max(1.0, self.drawer.style.line_width_px * self.height / 480)
+        # tendons: MuJoCo draws each chord between two discs as a capsule, hundreds of them,
+        # the largest cost of a frame on a CPU rasteriser; the fast preset draws GL lines
+        self.tendon_lines = not good and model.ntendon > 0 if tendon_lines is None else tendon_lines
+        if self.tendon_lines:
+            self.option.flags[mujoco.mjtVisFlag.mjVIS_TENDON] = 0
+        self._tendon_rgba = np.asarray(model.tendon_rgba, dtype=np.float32).copy()
+        self._tendon_px = max(1.0, self.height / 480)
         self._tip_site = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, "tip")
         self._cameras: dict[str, mujoco.MjvCamera] = {}
         for cam_id in range(model.ncam):
@@ -194,6 +204,8 @@ class FrameRenderer:
         mujoco.mjv_updateScene(
             self.model, data, self.option, self._pert, cams[0], mujoco.mjtCatBit.mjCAT_ALL, scene
         )
+        if self.tendon_lines:
+            self._tendons(data, scene)
         base = scene.ngeom
         without_ghost = self._draw(scene, overlays, ghost=False)
         with_ghost = self._draw(scene, overlays, ghost=True)
@@ -213,6 +225,21 @@ class FrameRenderer:
         mujoco.mjr_readPixels(self._rgb, None, self._full, self._con)
         np.copyto(self._frame, self._rgb[::-1])
         return self._frame
+
+    def _tendons(self, data: mujoco.MjData, scene: mujoco.MjvScene) -> None:
+        """Each tendon's path (its wrap points, split at pulleys) as 1-2 pixel GL lines."""
+        wrap_obj, wrap_xpos = data.wrap_obj.reshape(-1), data.wrap_xpos.reshape(-1, 3)
+        for t in range(self.model.ntendon):
+            adr, num = int(data.ten_wrapadr[t]), int(data.ten_wrapnum[t])
+            if num < 2:
+                continue
+            start = adr
+            for j in range(adr, adr + num + 1):
+                if j == adr + num or wrap_obj[j] == -2:
+                    self.drawer.polyline(
+                        scene, wrap_xpos[start:j], "tendon", self._tendon_px, self._tendon_rgba[t]
+                    )
+                    start = j + 1
 
     def _draw(self, scene: mujoco.MjvScene, ov: FrameOverlays | None, ghost: bool) -> int:
         if ov is None:

@@ -19,12 +19,13 @@ OVERLAY_KINDS = ("path", "targets", "ghost", "trace", "text")
 
 @dataclass(frozen=True)
 class OverlayStyle:
-    """Colours (RGBA, 0..1) and sizes of the overlays; the colours are chosen to be far from any
-    colour of the model (grey discs, blue-grey walls), so they stay recognisable in every view."""
+    """Colours (RGBA, 0..1) and sizes of the overlays, chosen far from the scene's own colours
+    (grey floor, blue-grey discs, light-blue translucent pipe, white enclosure): magenta path,
+    orange targets, green ghost, yellow trace."""
 
     path_rgba: tuple[float, float, float, float] = (1.0, 0.1, 0.9, 1.0)
     target_rgba: tuple[float, float, float, float] = (1.0, 0.5, 0.0, 1.0)
-    ghost_rgba: tuple[float, float, float, float] = (0.1, 0.85, 1.0, 0.3)
+    ghost_rgba: tuple[float, float, float, float] = (0.25, 1.0, 0.3, 0.3)
     trace_rgba: tuple[float, float, float, float] = (1.0, 0.9, 0.0, 1.0)
     target_radius: float = 0.005
     line_width_px: float = 2.0
@@ -105,10 +106,16 @@ class OverlayDrawer:
         return scene.geoms[scene.ngeom]
 
     def polyline(
-        self, scene: mujoco.MjvScene, points: np.ndarray, kind: str, width_px: float
+        self,
+        scene: mujoco.MjvScene,
+        points: np.ndarray,
+        kind: str,
+        width_px: float,
+        rgba: np.ndarray | None = None,
     ) -> int:
-        """Connect consecutive points with GL lines ``width_px`` wide; returns geoms added."""
-        rgba = self._rgba[kind]
+        """Connect consecutive points with GL lines ``width_px`` wide in the colour of ``kind``
+        (or ``rgba``, float32); returns geoms added."""
+        rgba = self._rgba[kind] if rgba is None else rgba
         added = 0
         for k in range(len(points) - 1):
             geom = self._next(scene)
