@@ -148,38 +148,56 @@ def _pack(d: float, w: list[tuple[float, float]]) -> np.ndarray:
 # follow-the-leader by least squares
 
 
+def _ftl_step(
+    ctx: _Context, body: _Body, x: np.ndarray, target: np.ndarray, iterations: int
+) -> np.ndarray:
+    """Gauss-Newton on the KKT system: body samples to the extended path, tip = target."""
+    path = ctx.path
+    n_pts = ctx.n * body.m
+    scale = 1.0 / math.sqrt(n_pts)
+    jac = None
+    prev = math.inf
+    for it in range(iterations):
+        # Jacobian on the first two iterations (the first step is the big one) and whenever a
+        # step did not halve (chord method); other iterations only evaluate the residual
+        if jac is None:
+            pts, _, jac = body.with_fd(x[None, :])
+            p0 = pts[0]
+        else:
+            p0 = body.samples(x[None, :])[0][0]
+        _, foot, tan, _ = path.project(p0)
+        res = (p0 - foot) * scale
+        jr = jac - np.einsum("dij,ij->di", jac, tan)[..., None] * tan  # (dim, N, 3)
+        jr = jr.reshape(body.dim, -1).T * scale
+        a = jac[:, -1, :].T  # tip Jacobian (3, dim)
+        c = p0[-1] - target
+        h = jr.T @ jr
+        h += 1e-9 * np.trace(h) / body.dim * np.eye(body.dim)
+        kkt = np.block([[h, a.T], [a, np.zeros((3, 3))]])
+        rhs = np.concatenate([-jr.T @ res.ravel(), -c])
+        step = np.linalg.solve(kkt, rhs)[: body.dim]
+        x = x + step
+        size = float(np.linalg.norm(step))
+        if size < 1e-8:
+            break
+        if size > 0.5 * prev or it == 0:
+            jac = None
+        prev = size
+    return x
+
+
 def solve_ftl(ctx: _Context, **options: float) -> _Run:
     """Whole-body least-squares follow-the-leader with the tip held on the path (module doc)."""
     opt = _options(options, {"samples": 16, "iterations": 8})
     body = _Body(ctx, max(2, int(opt["samples"])))
-    path = ctx.path
     n = ctx.n
-    x = np.zeros(body.dim)
     run = _Run(depth=[0.0], w=[[(0.0, 0.0)] * n], times=[0.0])
-    history = [x]
-    n_pts = n * body.m
+    history = [np.zeros(body.dim)]
     for k in range(1, len(ctx.u)):
         t0 = time.perf_counter()
         target = np.asarray(ctx.targets[k])
-        x = _guess(history)
         try:
-            for _ in range(int(opt["iterations"])):
-                pts, _, jac = body.with_fd(x[None, :])
-                p0 = pts[0]
-                _, foot, tan, _ = path.project(p0)
-                res = (p0 - foot) / math.sqrt(n_pts)
-                jr = jac - np.einsum("dij,ij->di", jac, tan)[..., None] * tan  # (dim, N, 3)
-                jr = jr.reshape(body.dim, -1).T / math.sqrt(n_pts)
-                a = jac[:, -1, :].T  # tip Jacobian (3, dim)
-                c = p0[-1] - target
-                h = jr.T @ jr
-                h += 1e-9 * np.trace(h) / body.dim * np.eye(body.dim)
-                kkt = np.block([[h, a.T], [a, np.zeros((3, 3))]])
-                rhs = np.concatenate([-jr.T @ res.ravel(), -c])
-                step = np.linalg.solve(kkt, rhs)[: body.dim]
-                x = x + step
-                if np.linalg.norm(step) < 1e-10:
-                    break
+            x = _ftl_step(ctx, body, _guess(history), target, int(opt["iterations"]))
             d, w = _polish(ctx, k, x)
             _check_limits(ctx, k, w)
         except _StopError as stop:
@@ -401,6 +419,7 @@ def solve_clearance(ctx: _Context, clearance: Clearance, **options: float) -> _R
     ny = step.ny
     n_hp = 1 + n * body.m
     iters = int(opt["iterations"])
+    ftl_body = _Body(ctx, 16)
     run = _Run(depth=[0.0], w=[[(0.0, 0.0)] * n], times=[0.0])
     history = [np.zeros(body.dim)]
     for k in range(1, len(ctx.u)):
@@ -423,10 +442,22 @@ def solve_clearance(ctx: _Context, clearance: Clearance, **options: float) -> _R
                     y0 = y
                 if best is not None and best[0] > 0.0:
                     break
+            if best is None or best[0] <= 0.0:
+                # last resorts: the proximal segments as they were, and the whole-body
+                # least-squares (FTL) configuration, each polished and then optimised again
+                x_ftl = _ftl_step(ctx, ftl_body, history[-1], np.asarray(ctx.targets[k]), 8)
+                for y0 in (history[-1][:ny].copy(), x_ftl[:ny]):
+                    for y in (y0, step.solve(y0, iters)):
+                        if step._eval(y)["x"] is None:
+                            continue
+                        c_min = float(step.clearances(y)[:n_hp].min())
+                        if best is None or c_min > best[0]:
+                            best = (c_min, y)
             if best is None:
                 raise _StopError(
-                    "insertion_limit",
-                    f"step {k} (u = {ctx.u[k]:.4f} m): no insertion puts the tip on the path",
+                    "no_clearance",
+                    f"step {k} (u = {ctx.u[k]:.4f} m): no plan found that puts the tip on the path "
+                    f"and keeps the arm clear",
                 )
             y = best[1]
             c = step.clearances(y)

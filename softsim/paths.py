@@ -538,11 +538,14 @@ class Path:
         assert self._poly is not None and self._poly_s is not None
         return self._poly_s, self._poly, self._tree
 
-    def _poly_project(self, x: np.ndarray) -> tuple[np.ndarray, ...]:
-        """Projection onto the dense polyline of [0, length]: s, foot point, chord unit, dist."""
+    def _poly_project(self, x: np.ndarray, near: int = 3) -> tuple[np.ndarray, ...]:
+        """Projection onto the dense polyline of [0, length]: s, foot point, chord unit, dist.
+
+        The chords next to the ``near`` nearest vertices are tried (more guards against a curve
+        that comes back close to itself)."""
         ps, poly, tree = self._polyline()
         nv = len(poly)
-        k = min(3, nv)
+        k = min(near, nv)
         _, idx = tree.query(x, k=k)
         idx = np.asarray(idx).reshape(len(x), k)
         a = np.concatenate([np.maximum(idx - 1, 0), idx], axis=1)  # chord starts
@@ -600,7 +603,7 @@ class Path:
         ``(m, 3)`` there and distance.
         """
         x = self._as_points(points)
-        out = self._poly_project(x)
+        out = self._poly_project(x, near=2)
         return self._extend(x, *out) if extended else out
 
     def closest(

@@ -213,8 +213,9 @@ class TractionPlan:
             each junction that passed the entry point ("B", "C" for n = 3), and the letter after
             the last (``"D"`` for n = 3) at the final step of a completed plan (SPEC 6.4).
         tip, reference: ``(K+1, 3)`` tip and its reference point C(u_k) (m).
-        status: one of :data:`STATUSES`; ``stop_step`` the step that failed (None if completed);
-            ``message`` says why. The rows up to the failed step are kept.
+        status: one of :data:`STATUSES`; ``stop_step`` the step that failed (None if completed)
+            and ``stop_u`` its reference arc length (m); ``message`` says why. The rows up to the
+            failed step are kept.
         solve_time_s: ``(K+1,)`` solver time per step (s).
         metrics: SPEC 7 metrics, unit-suffixed keys.
         clearance: free space used for the clearance metrics (and planning, for "clearance").
@@ -237,6 +238,7 @@ class TractionPlan:
     message: str
     solve_time_s: np.ndarray
     clearance: Clearance
+    stop_u: float | None = None
     metrics: dict[str, float | int | bool] = field(default_factory=dict)
 
     @property
@@ -694,6 +696,7 @@ def _build_plan(
         message=run.message or f"reached the end of the path at d = {depth[-1]:.6f} m",
         solve_time_s=np.asarray(run.times, dtype=float),
         clearance=clearance,
+        stop_u=None if run.stop_step is None else float(ctx.u[run.stop_step]),
     )
     frames = plan.frames()
     plan.tip = frames[:, -1, :3, 3].copy()
