@@ -394,6 +394,8 @@ def test_user_choice_of_backend_is_respected(monkeypatch) -> None:
 
 # --- command line ------------------------------------------------------------------------------
 def test_softsim_render_command(model: mujoco.MjModel, tmp_path: Path, capsys) -> None:
+    import imageio.v3 as iio
+
     traj_path = make_trajectory(model, rate=20.0).save(tmp_path / "trajectory.npz")
     xml = tmp_path / "scene.xml"
     xml.write_text(scene_xml())
@@ -410,6 +412,28 @@ def test_softsim_render_command(model: mujoco.MjModel, tmp_path: Path, capsys) -
     ]
     assert main([*args, *size, "--camera", "ceiling"]) == 2
     assert "known cameras: overview, side, tip, track" in capsys.readouterr().err
+    # a .png output is one still, the same image as the still beside the video at that time
+    png = out.parent / "one.png"
+    assert (
+        main(
+            [
+                "render",
+                str(traj_path),
+                "-o",
+                str(png),
+                "--model",
+                str(xml),
+                *size,
+                "--stills",
+                "last",
+            ]
+        )
+        == 0
+    )
+    np.testing.assert_array_equal(iio.imread(png), iio.imread(out.parent / "clip_last.png"))
+    assert main(["render", str(traj_path), "-o", str(png), "--model", str(xml)]) == 2
+    assert "give exactly one instant in --stills" in capsys.readouterr().err
+    (png).unlink()
     assert sorted(os.listdir(out.parent)) == ["clip.mp4", "clip_first.png", "clip_last.png"]
 
 

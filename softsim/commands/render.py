@@ -26,7 +26,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "with the reference path, targets, planned body (ghost), tip trace and a text line.",
     )
     p.add_argument("trajectory", help="trajectory.npz written by `softsim run`")
-    p.add_argument("-o", "--output", help="video file to write (default: renders/<scenario>.mp4)")
+    p.add_argument(
+        "-o",
+        "--output",
+        help="video file to write (default: renders/<scenario>.mp4); a .png name writes the "
+        "single still given by --stills instead of a video",
+    )
     p.add_argument(
         "--camera",
         default="overview",
@@ -66,7 +71,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Handler: load, render, print where the files went."""
-    from softsim.render import RenderOptions, Replay, rebuild_model, render_stills, render_video
+    from softsim.render import (
+        RenderOptions,
+        Replay,
+        rebuild_model,
+        render_still,
+        render_stills,
+        render_video,
+    )
     from softsim.render.video import OutputError
     from softsim.trajectory import Trajectory
 
@@ -92,11 +104,19 @@ def run(args: argparse.Namespace) -> int:
         overlays=() if args.no_overlays else RenderOptions().overlays,
     )
     output = Path(args.output) if args.output else Path("renders") / f"{replay.name}.mp4"
-    if output.suffix.lower() != ".mp4":
-        raise OutputError(f"--output {output}: expected a file name ending in .mp4")
     stills = [s for s in (x.strip() for x in args.stills.split(",")) if s]
     for s in stills:
         replay.resolve_time(s)
+    if output.suffix.lower() == ".png":
+        if len(stills) != 1:
+            raise InputError(
+                f"--output {output}: a .png output is one still; give exactly one instant in "
+                f"--stills (first, last, closest or a time in s), got {args.stills!r}"
+            )
+        print(f"wrote {render_still(replay, stills[0], output, options)}")
+        return 0
+    if output.suffix.lower() != ".mp4":
+        raise OutputError(f"--output {output}: expected a file name ending in .mp4 or .png")
     renderer = options.renderer(model)
     try:
         if not args.no_video:

@@ -34,6 +34,7 @@ from softsim.render.video import (
     RenderOptions,
     VideoResult,
     render_frame,
+    render_still,
     render_stills,
     render_video,
 )
@@ -59,6 +60,7 @@ __all__ = [
     "rebuild_model",
     "render_frame",
     "render_run",
+    "render_still",
     "render_stills",
     "render_video",
 ]

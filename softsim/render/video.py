@@ -246,6 +246,27 @@ def render_video(
     )
 
 
+def render_still(
+    replay: Replay,
+    when: str | float,
+    path: str | os.PathLike[str],
+    options: RenderOptions | None = None,
+    *,
+    renderer: FrameRenderer | None = None,
+) -> Path:
+    """One PNG still at ``when`` (``first``, ``last``, ``closest`` or a time in s) to ``path``."""
+    options = options or RenderOptions()
+    _, t = replay.resolve_time(when)
+    target = check_output_folder(path)
+    own = renderer is None
+    r = options.renderer(replay.model) if own else renderer
+    try:
+        return write_png(target, render_frame(r, replay, t, options))
+    finally:
+        if own:
+            r.close()
+
+
 def render_stills(
     replay: Replay,
     when: Iterable[str | float],
