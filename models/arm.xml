@@ -1,7 +1,7 @@
 <mujoco model="softsim_arm">
   <compiler angle="radian" inertiafromgeom="false"/>
 
-  <option integrator="implicitfast"/>
+  <option timestep="0.01" integrator="discrete"/>
 
   <statistic extent="1" center="0 0 0.375"/>
 
@@ -834,18 +834,18 @@
 
   <actuator>
     <general name="insertion" joint="insertion" ctrlrange="0 0.75" ctrllimited="true" forcelimited="true" forcerange="-200 200" input="pos" biastype="affine" gainprm="2000" biasprm="0 -2000 -33.5621"/>
-    <general name="tendon_s1_0" tendon="tendon_s1_0" ctrlrange="0.226962 0.273038" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="1000000" biasprm="0 -1000000 -2000"/>
-    <general name="tendon_s1_1" tendon="tendon_s1_1" ctrlrange="0.226962 0.273038" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="1000000" biasprm="0 -1000000 -2000"/>
-    <general name="tendon_s1_2" tendon="tendon_s1_2" ctrlrange="0.226962 0.273038" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="1000000" biasprm="0 -1000000 -2000"/>
-    <general name="tendon_s1_3" tendon="tendon_s1_3" ctrlrange="0.226962 0.273038" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="1000000" biasprm="0 -1000000 -2000"/>
-    <general name="tendon_s2_0" tendon="tendon_s2_0" ctrlrange="0.453923 0.546077" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="1000000" biasprm="0 -1000000 -2000"/>
-    <general name="tendon_s2_1" tendon="tendon_s2_1" ctrlrange="0.453923 0.546077" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="1000000" biasprm="0 -1000000 -2000"/>
-    <general name="tendon_s2_2" tendon="tendon_s2_2" ctrlrange="0.453923 0.546077" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="1000000" biasprm="0 -1000000 -2000"/>
-    <general name="tendon_s2_3" tendon="tendon_s2_3" ctrlrange="0.453923 0.546077" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="1000000" biasprm="0 -1000000 -2000"/>
-    <general name="tendon_s3_0" tendon="tendon_s3_0" ctrlrange="0.680885 0.819115" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="1000000" biasprm="0 -1000000 -2000"/>
-    <general name="tendon_s3_1" tendon="tendon_s3_1" ctrlrange="0.680885 0.819115" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="1000000" biasprm="0 -1000000 -2000"/>
-    <general name="tendon_s3_2" tendon="tendon_s3_2" ctrlrange="0.680885 0.819115" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="1000000" biasprm="0 -1000000 -2000"/>
-    <general name="tendon_s3_3" tendon="tendon_s3_3" ctrlrange="0.680885 0.819115" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="1000000" biasprm="0 -1000000 -2000"/>
+    <general name="tendon_s1_0" tendon="tendon_s1_0" ctrlrange="0.226962 0.273038" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="100000" biasprm="0 -100000"/>
+    <general name="tendon_s1_1" tendon="tendon_s1_1" ctrlrange="0.226962 0.273038" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="100000" biasprm="0 -100000"/>
+    <general name="tendon_s1_2" tendon="tendon_s1_2" ctrlrange="0.226962 0.273038" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="100000" biasprm="0 -100000"/>
+    <general name="tendon_s1_3" tendon="tendon_s1_3" ctrlrange="0.226962 0.273038" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="100000" biasprm="0 -100000"/>
+    <general name="tendon_s2_0" tendon="tendon_s2_0" ctrlrange="0.453923 0.546077" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="100000" biasprm="0 -100000"/>
+    <general name="tendon_s2_1" tendon="tendon_s2_1" ctrlrange="0.453923 0.546077" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="100000" biasprm="0 -100000"/>
+    <general name="tendon_s2_2" tendon="tendon_s2_2" ctrlrange="0.453923 0.546077" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="100000" biasprm="0 -100000"/>
+    <general name="tendon_s2_3" tendon="tendon_s2_3" ctrlrange="0.453923 0.546077" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="100000" biasprm="0 -100000"/>
+    <general name="tendon_s3_0" tendon="tendon_s3_0" ctrlrange="0.680885 0.819115" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="100000" biasprm="0 -100000"/>
+    <general name="tendon_s3_1" tendon="tendon_s3_1" ctrlrange="0.680885 0.819115" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="100000" biasprm="0 -100000"/>
+    <general name="tendon_s3_2" tendon="tendon_s3_2" ctrlrange="0.680885 0.819115" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="100000" biasprm="0 -100000"/>
+    <general name="tendon_s3_3" tendon="tendon_s3_3" ctrlrange="0.680885 0.819115" ctrllimited="true" forcelimited="true" forcerange="-200 0" input="pos" biastype="affine" gainprm="100000" biasprm="0 -100000"/>
   </actuator>
 
   <sensor>
@@ -900,7 +900,7 @@
   </sensor>
 
   <custom>
-    <numeric name="softsim_arm" size="10" data="1 10 1 3 4 1000000 0.05 0.002 0 0"/>
-    <text name="softsim_arm" data="fields=torsion,vertebrae_per_segment,links_per_vertebra,n_segments,tendons_per_segment,tendon_kp,damping_time,servo_damping_time,armature,actuator_tension; actuator=length; torsion=on"/>
+    <numeric name="softsim_arm" size="11" data="1 10 1 3 4 100000 0.05 0 0 0 0"/>
+    <text name="softsim_arm" data="fields=torsion,vertebrae_per_segment,links_per_vertebra,n_segments,tendons_per_segment,tendon_kp,damping_time,servo_damping_time,armature,actuator_tension,fixed_tendons; actuator=length; torsion=on; tendons=spatial"/>
   </custom>
 </mujoco>

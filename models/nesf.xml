@@ -1,7 +1,7 @@
 <mujoco model="softsim_nesf">
   <compiler angle="radian"/>
 
-  <option integrator="implicitfast"/>
+  <option timestep="0.01" integrator="discrete"/>
 
   <statistic extent="0.637297" center="0.0795 0 0.24355"/>
 

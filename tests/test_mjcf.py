@@ -144,16 +144,33 @@ def test_tension_mode_sign_convention() -> None:
 
 
 def _step_randomly(model: mujoco.MjModel, seconds: float, seed: int) -> mujoco.MjData:
+    """Random commands held for 0.25 s: insertion depth, tendon lengths or tensions.
+
+    Length servos get any length in their ctrl range. Tension motors pull one tendon of each
+    antagonistic pair (the other slack) with up to half the maximum tension: all twelve at full
+    tension (2.4 kN of backbone compression) would exceed the link chain's buckling load
+    4 EI / Delta^2 (1.3 kN for the default arm), a physical limit rather than a numerical one.
+    """
     data = mujoco.MjData(model)
     if model.nkey:
         mujoco.mj_resetDataKeyframe(model, data, 0)
     rng = np.random.default_rng(seed)
     lo, hi = model.actuator_ctrlrange[:, 0], model.actuator_ctrlrange[:, 1]
     ins = model.actuator("insertion").id
+    tendon = np.flatnonzero(model.actuator_trntype == mujoco.mjtTrn.mjTRN_TENDON)
+    tension = model.actuator_biastype[tendon[0]] == mujoco.mjtBias.mjBIAS_NONE
     hold = max(1, round(0.25 / model.opt.timestep))
     for step in range(round(seconds / model.opt.timestep)):
         if step % hold == 0:
             data.ctrl[:] = rng.uniform(lo, hi)
+            if tension:
+                pairs = data.ctrl[tendon].reshape(-1, 2, 2)  # (segment, pair member, pair)
+                pairs *= 0.5
+                pick = rng.integers(0, 2, size=(pairs.shape[0], pairs.shape[2]))
+                for seg in range(pairs.shape[0]):
+                    for pair in range(pairs.shape[2]):
+                        pairs[seg, 1 - pick[seg, pair], pair] = 0.0
+                data.ctrl[tendon] = pairs.reshape(-1)
             data.ctrl[ins] = rng.uniform(0.0, 0.3)
         mujoco.mj_step(model, data)
     return data

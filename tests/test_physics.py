@@ -13,6 +13,7 @@ from scipy.spatial.transform import Rotation
 
 from softsim.design import ArmDesign
 from softsim.errors import InputError
+from softsim.mjcf.arm import DEFAULT_TENDON_KP
 from softsim.sim.settle import SettleWarning, settle
 
 DESIGN = ArmDesign()
@@ -169,7 +170,7 @@ def test_length_servo_shortening_bends_towards_the_tendon() -> None:
     assert res.tensions[0, 0] > 1.0
     assert res.tip_position[0] > 0.0
     # Servo law: the taut tendon ends T / kp longer than commanded.
-    kp = 1.0e6
+    kp = DEFAULT_TENDON_KP
     assert res.tendon_lengths[0, 0] - (0.25 - 0.004) == pytest.approx(
         res.tensions[0, 0] / kp, rel=1e-6
     )

@@ -22,10 +22,10 @@ VISUAL_GROUP = 2
 COLLISION_GROUP = 3
 SITE_GROUP = 4
 
-DEFAULT_TIMESTEP = 0.002
+DEFAULT_TIMESTEP = 0.01
 """Default physics step (s); chosen from benchmarks/physics.py (see the README table)."""
 
-DEFAULT_INTEGRATOR = "implicitfast"
+DEFAULT_INTEGRATOR = "discrete"
 """Default integrator; chosen from benchmarks/physics.py."""
 
 INTEGRATORS = {

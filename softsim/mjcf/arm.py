@@ -33,13 +33,14 @@ negative, in [0, max_tension].
 
 * ``actuator="length"``: a length servo, ``ctrl`` = commanded absolute tendon length (m); force
   ``kp (ctrl - l) - kv dl/dt`` clamped to [-max_tension, 0] (pull-only: a tendon commanded longer
-  than it is goes slack). ``kp`` defaults to 1e6 N/m (0.1 mm servo error per 100 N, close to the
-  SPEC's inextensible tendons) and ``kv = damping_time * kp``.
+  than it is goes slack). ``kp`` defaults to 1e5 N/m (the tendon's own EA / L: a taut tendon ends
+  T / kp longer than commanded, 1 mm per 100 N) and ``kv`` to 0 under the default ``discrete``
+  integrator (which treats kp implicitly), one timestep times kp otherwise.
 * ``actuator="tension"``: tension control, ``ctrl`` = tension T in N in [0, max_tension]; the
   actuator is a motor with gain -1 (force = -T).
 
-Damping is stiffness-proportional (Rayleigh): every joint and the tendon servos get damping
-``damping_time`` times their stiffness. Each mode then has damping ratio omega * damping_time / 2,
+Damping is stiffness-proportional (Rayleigh): every joint gets damping ``damping_time`` times its
+stiffness. Each mode then has damping ratio omega * damping_time / 2,
 so the slow bending modes ring briefly and the stiff local modes are overdamped; under
 ``implicitfast`` (damping implicit, stiffness explicit) a Rayleigh system is stable for any step
 below 2 * damping_time.
@@ -71,15 +72,19 @@ from softsim.mjcf._common import (
 )
 
 ACTUATOR_MODES = ("length", "tension")
-DEFAULT_TENDON_KP = 1.0e6
-"""Length-servo gain (N/m): 0.1 mm steady error per 100 N of tension."""
+TENDON_MODELS = ("spatial", "fixed")
+DEFAULT_TENDON_KP = 1.0e5
+"""Length-servo gain (N/m): about EA / L of a 1 mm Dyneema tendon over the arm (so the servo is as
+stiff as the cable it pulls); 1 mm steady stretch per 100 N. Stiffer gains made the force-clamped
+servo chatter at millisecond steps (benchmarks/physics.py, notes)."""
 DEFAULT_DAMPING_TIME = 0.05
 """Stiffness-proportional damping time (s): damping = damping_time * stiffness."""
 SERVO_DAMPING_STEPS = 1.0
-"""Default length-servo damping time in timesteps: kv = servo_damping_time * kp with
-servo_damping_time = timestep. Any value >= timestep / 2 keeps the explicit servo stiffness stable
-under ``implicitfast``; larger values saturate the force clamp (no implicit damping left) at lower
-tendon speeds (0.2 mm / servo_damping_time at 200 N and the default kp)."""
+"""Default length-servo damping time in timesteps for the explicit-stiffness integrators
+(``implicitfast``, ``implicit``, ``Euler``): kv = servo_damping_time * kp with servo_damping_time =
+timestep, the least damping that keeps an unsaturated servo stable. Under ``discrete`` (the
+default) the servo stiffness is implicit and the default is kv = 0: any kv saturates the force
+clamp at lower speeds and, measured, only made the clamped servo chatter."""
 DEFAULT_ARMATURE = 0.0
 """Joint armature (kg m^2); Rayleigh damping already keeps the chain stable (see the benchmark)."""
 DEFAULT_BASE_MASS = 0.05
@@ -103,6 +108,7 @@ _META_FIELDS = (
     "servo_damping_time",
     "armature",
     "actuator_tension",
+    "fixed_tendons",
 )
 
 
@@ -120,6 +126,7 @@ class ArmMetadata:
     damping_time: float
     servo_damping_time: float
     armature: float
+    tendon_model: str = "spatial"
 
     @property
     def tendon_names(self) -> list[str]:
@@ -246,6 +253,7 @@ def build_arm(
     servo_damping_time: float | None = None,
     armature: float = DEFAULT_ARMATURE,
     base_mass: float = DEFAULT_BASE_MASS,
+    tendon_model: str = "spatial",
 ) -> ArmMetadata:
     """Add the arm (``arm_mount`` and everything below it) to ``parent`` of ``spec``.
 
@@ -253,12 +261,17 @@ def build_arm(
     along the mount's +z. Returns the metadata that is also written into the spec.
     """
     actuator = _check_mode(actuator)
+    if tendon_model not in TENDON_MODELS:
+        raise InputError(f"tendon_model: expected one of {TENDON_MODELS}, got {tendon_model!r}")
     if not isinstance(torsion, bool):
         raise InputError(f"torsion: expected True or False, got {torsion!r}")
     tendon_kp = _nonneg("tendon_kp", tendon_kp, positive=True)
     damping_time = _nonneg("damping_time", damping_time)
     if servo_damping_time is None:
-        servo_damping_time = SERVO_DAMPING_STEPS * float(spec.option.timestep)
+        if spec.option.integrator == mujoco.mjtIntegrator.mjINT_DISCRETE:
+            servo_damping_time = 0.0
+        else:
+            servo_damping_time = SERVO_DAMPING_STEPS * float(spec.option.timestep)
     servo_damping_time = _nonneg("servo_damping_time", servo_damping_time)
     armature = _nonneg("armature", armature)
     base_mass = _nonneg("base_mass", base_mass)
@@ -434,18 +447,30 @@ def build_arm(
 
     t_max = design.max_tension
     ranges = tendon_ctrl_range(design)
+    cum_len = np.cumsum(lengths)
     tendon_rgba = [0.95, 0.95, 0.95, 1.0]
     for i in range(1, n + 1):
         path = ["base"] + [f"disc_s{s}_{v}" for s in range(1, i + 1) for v in range(1, big_n + 1)]
         for j in range(k):
             tname = f"tendon_s{i}_{j}"
             tendon = spec.add_tendon(name=tname, width=0.0006, rgba=tendon_rgba)
-            for bname in path:
-                tendon.wrap_site(f"{bname}_t{i}_{j}")
+            if tendon_model == "spatial":
+                for bname in path:
+                    tendon.wrap_site(f"{bname}_t{i}_{j}")
+            else:
+                b_ij = beta[i - 1, j]
+                cx, cy = r_pitch * math.sin(b_ij), -r_pitch * math.cos(b_ij)
+                for s_i in range(1, i + 1):
+                    for jj in range(1, per + 1):
+                        tendon.wrap_joint(f"s{s_i}_j{jj}_x", cx)
+                        tendon.wrap_joint(f"s{s_i}_j{jj}_y", cy)
             act = spec.add_actuator(name=tname, target=tname, trntype=mujoco.mjtTrn.mjTRN_TENDON)
             if actuator == "length":
                 act.set_to_position(kp=tendon_kp, kv=servo_damping_time * tendon_kp)
                 act.ctrlrange = list(ranges[i - 1, j])
+                if tendon_model == "fixed":
+                    # A fixed tendon's length is the change from straight: servo on l0 + change.
+                    act.biasprm[0] = -tendon_kp * float(cum_len[i - 1])
             else:
                 act.set_to_motor()
                 act.gainprm[0] = -1.0
@@ -477,6 +502,7 @@ def build_arm(
         damping_time=damping_time,
         servo_damping_time=servo_damping_time,
         armature=armature,
+        tendon_model=tendon_model,
     )
     _write_metadata(spec, meta)
     return meta
@@ -494,13 +520,14 @@ def _write_metadata(spec: mujoco.MjSpec, meta: ArmMetadata) -> None:
         meta.servo_damping_time,
         meta.armature,
         1.0 if meta.actuator == "tension" else 0.0,
+        1.0 if meta.tendon_model == "fixed" else 0.0,
     ]
     set_numeric(spec, _META_NAME, values)
     set_text(
         spec,
         _META_NAME,
         f"fields={','.join(_META_FIELDS)}; actuator={meta.actuator}; "
-        f"torsion={'on' if meta.torsion else 'off'}",
+        f"torsion={'on' if meta.torsion else 'off'}; tendons={meta.tendon_model}",
     )
 
 
@@ -533,6 +560,7 @@ def arm_metadata(model: mujoco.MjModel | mujoco.MjSpec) -> ArmMetadata:
         damping_time=float(data[6]),
         servo_damping_time=float(data[7]),
         armature=float(data[8]),
+        tendon_model="fixed" if data[10] > 0.5 else "spatial",
     )
 
 
@@ -546,6 +574,7 @@ def arm_spec(
     servo_damping_time: float | None = None,
     armature: float = DEFAULT_ARMATURE,
     base_mass: float = DEFAULT_BASE_MASS,
+    tendon_model: str = "spatial",
     timestep: float | None = None,
     integrator: str | None = None,
     gravity: bool = True,
@@ -558,9 +587,14 @@ def arm_spec(
         torsion: include the twist hinges (GJ); off is faster and recorded in the model.
         tendon_kp: length-servo gain (N/m), length mode only.
         damping_time: stiffness-proportional damping time (s).
-        servo_damping_time: length-servo kv / kp (s); default one timestep.
+        servo_damping_time: length-servo kv / kp (s); default 0 under ``discrete``, one timestep
+            under the other integrators.
         armature: armature of every arm hinge (kg m^2).
         base_mass: mass of the insertion carriage (kg).
+        tendon_model: ``"spatial"`` (straight runs from disc to disc through site holes, the
+            default) or ``"fixed"`` (joint-space tendons, length change linear in the joint
+            angles with the straight arm's moment arms: cheaper, but they miss the chord
+            geometry's second-order terms; their length sensor reads the change from straight).
         timestep, integrator: physics options (defaults from the benchmark).
         gravity: keep gravity (-z, 9.81 m/s^2) or switch it off.
     Returns:
@@ -588,6 +622,7 @@ def arm_spec(
         servo_damping_time=servo_damping_time,
         armature=armature,
         base_mass=base_mass,
+        tendon_model=tendon_model,
     )
     return spec
 

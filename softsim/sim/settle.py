@@ -91,8 +91,13 @@ def _model(
     tendon_kp: float | None,
     timestep: float | None,
     integrator: str | None,
+    tendon_model: str = "spatial",
 ) -> mujoco.MjModel:
-    kwargs: dict[str, object] = {"actuator": actuator, "torsion": torsion}
+    kwargs: dict[str, object] = {
+        "actuator": actuator,
+        "torsion": torsion,
+        "tendon_model": tendon_model,
+    }
     if tendon_kp is not None:
         kwargs["tendon_kp"] = tendon_kp
     spec = arm_spec(design, timestep=timestep, integrator=integrator, **kwargs)
@@ -244,6 +249,7 @@ def settle(
     *,
     torsion: bool = True,
     tendon_kp: float | None = None,
+    tendon_model: str = "spatial",
     method: str = "newton",
     tol: float = 1e-10,
     force_tol: float = 1e-7,
@@ -272,6 +278,7 @@ def settle(
             downward insertion.
         torsion: model the twist hinges.
         tendon_kp: length-servo gain (N/m) for ``lengths``; default the arm's.
+        tendon_model: ``"spatial"`` or ``"fixed"`` tendons (see :func:`softsim.mjcf.arm_spec`).
         method: ``"newton"`` (direct solve) or ``"dynamic"`` (step with damping until at rest).
         tol, force_tol, max_iterations: Newton tolerances (rad, N m) and iteration limit.
         timestep, integrator, velocity_tol, max_time: options of ``method="dynamic"``.
@@ -307,7 +314,7 @@ def settle(
                 f"{design.max_tension} N], got {ten[i, j]!r}"
             )
         ctrl_t = ten
-    model = _model(design, actuator, bool(torsion), tendon_kp, timestep, integrator)
+    model = _model(design, actuator, bool(torsion), tendon_kp, timestep, integrator, tendon_model)
     ctrl = ctrl_t.reshape(-1).copy()
     if actuator == "length":
         l0 = straight_tendon_lengths(design).reshape(-1)
@@ -430,6 +437,8 @@ def _result(
     tip = m.site("tip").id
     tensions = -d.actuator_force.reshape(n, k).copy()
     lengths = d.ten_length.reshape(n, k).copy()
+    if m.ntendon and m.tendon_type[0] == mujoco.mjtTendon.mjTENDON_FIXED:
+        lengths += straight_tendon_lengths(design)
     jnames = tuple(m.joint(int(m.dof_jntid[i])).name for i in prob.dofs)
     return SettleResult(
         disc_frames=frames,
