@@ -45,6 +45,9 @@ def _save(fig: Figure, path: str | os.PathLike[str]) -> Path:
     os.close(fd)
     try:
         fig.savefig(tmp, format="png")
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; give it a new file's permissions
         os.replace(tmp, target)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
@@ -85,7 +88,7 @@ def plot_tip_error(traj: Trajectory, path: str | os.PathLike[str]) -> Path:
     ax.set_ylabel("tip error (mm)")
     ax.set_ylim(0.0, 1.15 * max(float(np.nanmax(traj.tip_error)) * MM, 1e-3))
     ax.grid(alpha=0.3)
-    ax.legend(loc="upper right")
+    ax.legend(loc="center right")
     ax.set_title(_title(traj, "tip error against time"))
     return _save(fig, path)
 

@@ -185,6 +185,9 @@ def test_video_decodes_with_one_frame_per_frame_time(video: Path) -> None:
     assert size == (160, 120)
     assert all(f.shape == (120, 160, 3) for f in frames)
     assert [p.name for p in video.parent.iterdir()] == ["run.mp4"]
+    umask = os.umask(0)
+    os.umask(umask)
+    assert video.stat().st_mode & 0o777 == 0o666 & ~umask  # not the temp file's 0600
 
 
 def test_frames_are_not_blank_and_change_while_the_arm_moves(video: Path) -> None:

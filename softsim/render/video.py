@@ -130,6 +130,15 @@ def check_output_folder(path: str | os.PathLike[str]) -> Path:
     return target
 
 
+def publish(tmp: Path, target: Path) -> None:
+    """Give a finished temporary file the permissions a new file gets (mkstemp makes it 0600)
+    and rename it over ``target`` in one step."""
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o666 & ~umask)
+    os.replace(tmp, target)
+
+
 def temp_beside(target: Path, suffix: str) -> Path:
     """A new hidden temporary file in ``target``'s folder (same file system, so a rename is
     atomic); its name ends in ``suffix`` so tools that go by extension pick the right format."""
@@ -151,7 +160,7 @@ def atomic_output(path: str | os.PathLike[str], suffix: str) -> Iterator[Path]:
     tmp = temp_beside(target, suffix)
     try:
         yield tmp
-        os.replace(tmp, target)
+        publish(tmp, target)
     except BaseException:
         tmp.unlink(missing_ok=True)
         raise
@@ -381,7 +390,7 @@ class LiveRecorder:
         try:
             self._writer.close()
             self._writer = None
-            os.replace(self._tmp, self.path)
+            publish(self._tmp, self.path)
             self._tmp = None
         finally:
             self._discard()
