@@ -184,9 +184,18 @@ def main(argv: list[str] | None = None) -> int:
     )
     out.append(f"| lazy shape metrics per solution (ms) | {ms(metrics_s)} |")
     out.append("")
+    kinds = collections.Counter()
+    a3_used = []
+    for label, count in fallbacks.items():
+        if label == "primary":
+            continue
+        kinds[",".join(part.split("=")[0] for part in label.split(","))] += count
+        if label.startswith("posture:a3="):
+            a3_used.append(float(label.split("=")[1].split(",")[0]))
     out.append(
-        "Fallbacks taken: "
-        + ", ".join(f"{k} x{v}" for k, v in sorted(fallbacks.items()) if k != "primary")
+        "Fallbacks taken (by knob): "
+        + ", ".join(f"{k} x{v}" for k, v in sorted(kinds.items()))
+        + (f"; a3 from {min(a3_used):g} to {max(a3_used):g}" if a3_used else "")
         + "\n"
     )
     if reasons:
@@ -227,6 +236,7 @@ def main(argv: list[str] | None = None) -> int:
     path.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.NamedTemporaryFile("w", dir=path.parent, delete=False, suffix=".tmp") as fh:
         fh.write(text)
+    os.chmod(fh.name, 0o644)
     os.replace(fh.name, path)
     return 0
 
