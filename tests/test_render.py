@@ -471,3 +471,25 @@ def test_plots_of_a_run(model: mujoco.MjModel, tmp_path: Path) -> None:
     with pytest.raises(Exception, match="does not pass an entry hole"):
         plots.plot_hole_clearance(free, tmp_path / "x.png")
     assert not (tmp_path / "x.png").exists()
+
+
+# --- the real scene ----------------------------------------------------------------------------
+def test_a_short_pipe_crossing_run_renders_with_its_stills_and_plots(tmp_path: Path) -> None:
+    """The first half second of the shipped pipe crossing, rendered as `softsim run --render`
+    does (small frames): the video decodes, the end camera sits on the right, plots exist."""
+    from softsim import scenario
+    from softsim.render import render_run
+    from softsim.sim.run import build_scene, run_scenario
+
+    sc = scenario.load("pipe_crossing")
+    traj, _ = run_scenario(sc, duration=0.5, progress=False)
+    model = build_scene(sc).model
+    opts = RenderOptions(width=192, height=96, fps=10, layout="side-by-side")
+    out = render_run(traj, tmp_path, model=model, options=opts, stills=("first", "last"))
+    frames, size = decode(out.video.path)
+    assert out.video.path.name == "pipe_crossing.mp4"
+    assert size == (192, 96) and len(frames) == len(Replay(traj, model).frame_times(10))
+    assert [p.name for p in out.stills] == ["pipe_crossing_first.png", "pipe_crossing_last.png"]
+    assert {"tip_error", "shape_error", "tendon_tension"} <= set(out.plots)
+    with FrameRenderer(model, 64, 64) as r:
+        assert {"overview", "side", "axial", "tip", "track"} <= set(r.camera_names)
