@@ -66,6 +66,7 @@ class Gains:
 
     tip_gain: float = 4.0
     shape_gain: float = 2.0
+    entry_gain: float = 4.0
     pretension: float = 1.0
 
 
@@ -76,6 +77,8 @@ class Measurement:
     tip: np.ndarray
     bending: np.ndarray
     insertion: float
+    entry: np.ndarray | None = None
+    """(x, y) where the simulated backbone crosses the entry plane z = 0, None if it does not."""
 
 
 @dataclass(frozen=True)
@@ -254,6 +257,61 @@ def tip_jacobians(bending: np.ndarray, design: ArmDesign, h: float = 1e-6) -> np
     return np.swapaxes((tp - tm) / (2.0 * h), -1, -2)
 
 
+def points_at(config: np.ndarray, design: ArmDesign, s: np.ndarray) -> np.ndarray:
+    """Backbone point at arc length s (one per configuration), arm base frame, ``(..., 3)``."""
+    q = np.asarray(config, float)
+    lengths = design.lengths
+    edges = np.concatenate([[0.0], np.cumsum(lengths)])
+    ss = np.clip(np.asarray(s, float), 0.0, design.total_length)
+    seg = np.clip(np.searchsorted(edges, ss, side="right") - 1, 0, design.n_segments - 1)
+    frames = kin.chain_frames(q, lengths)
+    idx = seg[..., None, None, None]
+    base = np.take_along_axis(frames, np.broadcast_to(idx, (*seg.shape, 1, 4, 4)), axis=-3)[
+        ..., 0, :, :
+    ]
+    qs = np.take_along_axis(q, np.broadcast_to(seg[..., None, None], (*seg.shape, 1, 2)), -2)[
+        ..., 0, :
+    ]
+    local = kin.arc_transform(qs[..., 0], qs[..., 1], lengths[seg], ss - edges[seg])
+    return (base @ local)[..., :3, 3]
+
+
+def point_jacobians(
+    bending: np.ndarray, design: ArmDesign, s: np.ndarray, h: float = 1e-6
+) -> np.ndarray:
+    """d p(s) / d w of the backbone point at arc length s, ``(..., 3, 2n)``, central differences."""
+    w = np.asarray(bending, float)
+    n = design.n_segments
+    eye = np.eye(2 * n).reshape(2 * n, n, 2) * h
+    ss = np.broadcast_to(np.asarray(s, float)[..., None], (*w.shape[:-2], 2 * n))
+    pp = points_at(kin.config_from_bending(w[..., None, :, :] + eye), design, ss)
+    pm = points_at(kin.config_from_bending(w[..., None, :, :] - eye), design, ss)
+    return np.swapaxes((pp - pm) / (2.0 * h), -1, -2)
+
+
+def entry_arclength(
+    config: np.ndarray, depth: np.ndarray, design: ArmDesign, samples: int = 301
+) -> np.ndarray:
+    """Arc length at which each planned backbone crosses the entry plane z = 0 (NaN if none).
+
+    The base is at z = d - L_tot (SPEC 6.1); the first crossing from the base is taken.
+    """
+    from softsim.plan import backbone_points
+
+    s = np.linspace(0.0, design.total_length, samples)
+    pts = backbone_points(config, depth, design, s)
+    z = pts[..., 2]
+    cross = (z[:, :-1] < 0.0) & (z[:, 1:] >= 0.0)
+    has = cross.any(axis=1)
+    j = np.argmax(cross, axis=1)
+    rows = np.arange(z.shape[0])
+    za, zb = z[rows, j], z[rows, j + 1]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        frac = np.where(zb > za, -za / (zb - za), 0.0)
+    out = s[j] + frac * (s[j + 1] - s[j])
+    return np.where(has, out, np.nan)
+
+
 def damped_pinv(
     jac: np.ndarray, damping: float | None = None, weights: np.ndarray | None = None
 ) -> np.ndarray:
@@ -324,6 +382,7 @@ class SceneInfo:
     slide_locked: bool
     slide_load: float
     slide_range: tuple[float, float] = (-math.inf, math.inf)
+    hole: bool = False
 
 
 class Controller:
@@ -505,6 +564,33 @@ class ClosedLoop(Compensated):
             self._limit[-1] = SLIDE_CORRECTION_LIMIT
         self._dt = 1.0 / self.rate
         self._nw = 2 * n
+        self._entry = None
+        if scene.hole and not scene.slide_locked:
+            self._prepare_entry(plan, jac, weights)
+
+    def _prepare_entry(self, plan: Plan, jac: np.ndarray, weights: np.ndarray) -> None:
+        """Second task: the body where it crosses the entry plane stays where the plan has it.
+
+        Projected into the tip task's null space (task priority), so it never moves the tip.
+        """
+        design = self.scene.design
+        s_e = entry_arclength(plan.config, plan.depth, design)
+        ok = np.isfinite(s_e)
+        if not ok.any():
+            return
+        s_fill = np.where(ok, s_e, 0.0)
+        j_e = point_jacobians(plan.bending, design, s_fill)[..., :2, :]
+        if jac.shape[-1] > j_e.shape[-1]:
+            j_e = np.concatenate([j_e, np.zeros((*j_e.shape[:-1], 1))], axis=-1)
+        j_e = np.where(ok[:, None, None], j_e, 0.0)
+        j_proj = j_e @ self._null
+        self._entry_pinv = damped_pinv(j_proj, weights=weights)
+        both = np.concatenate([jac, j_e], axis=-2)
+        self._null = np.eye(jac.shape[-1]) - damped_pinv(both, weights=weights) @ both
+        base_z = plan.depth - design.total_length
+        p_e = points_at(plan.config, design, s_fill)
+        p_e[..., 2] += base_z
+        self._entry = np.where(ok[:, None], p_e[..., :2], np.nan)
 
     def command(self, t: float, measurement: Measurement | None = None) -> Command:
         i, a = self._interp(t)
@@ -518,7 +604,19 @@ class ClosedLoop(Compensated):
                 meas = np.append(meas, measurement.insertion)
             e_shape = self._lerp(self._ref, i, a) - meas
             step = g.tip_gain * (self._pinv[i] @ e_tip) + g.shape_gain * (self._null[i] @ e_shape)
-            self.z = np.clip(self.z + self._dt * step, -self._limit, self._limit)
+            if self._entry is not None and measurement.entry is not None:
+                target = self._entry[i]
+                if np.all(np.isfinite(target)):
+                    e_entry = target - measurement.entry
+                    step = step + g.entry_gain * (self._entry_pinv[i] @ e_entry)
+            z = np.clip(self.z + self._dt * step, -self._limit, self._limit)
+            if not sc.slide_locked:
+                # anti-windup: no integration that pushes the slide command past its range
+                u = float(self._lerp(self._slide, i, a)) + z[nw]
+                lo, hi = sc.slide_range
+                if (u < lo and step[nw] < 0.0) or (u > hi and step[nw] > 0.0):
+                    z[nw] = self.z[nw]
+            self.z = z
         slide = None
         if not sc.slide_locked:
             slide = self._slide_ctrl(float(self._lerp(self._slide, i, a)) + self.z[nw])

@@ -18,9 +18,11 @@ accepts a ``*_deg`` twin in degrees (never both):
     (``"length"`` servos or ``"tension"`` motors on the tendons).
 ``[control]``
     ``controller`` (``"open_loop"``, ``"compensated"``, ``"closed_loop"``), ``rate`` (Hz) and the
-    closed-loop gains ``tip_gain``, ``shape_gain`` (1/s) and ``pretension`` (N).
+    closed-loop gains ``tip_gain``, ``shape_gain``, ``entry_gain`` (1/s: tip, shape, and the body
+    where it crosses the entry hole) and ``pretension`` (N).
 ``[run]``
-    ``duration`` (s; default the plan's own length) and ``record_rate`` (Hz).
+    ``duration`` (s; default the plan's own length), ``record_rate`` (Hz) and ``preroll`` (s
+    simulated before t = 0 with the plan held at its start, so the run starts at rest).
 ``[plan]``
     ``kind`` and its keys:
 
@@ -374,12 +376,14 @@ CONTROL_KEYS: dict[str, Key] = {
     "rate": Key(number(1.0, 2000.0, unit="Hz"), 100.0),
     "tip_gain": Key(number(0.0, 100.0, unit="1/s"), 4.0),
     "shape_gain": Key(number(0.0, 100.0, unit="1/s"), 2.0),
+    "entry_gain": Key(number(0.0, 100.0, unit="1/s"), 4.0),
     "pretension": Key(number(0.0, 100.0, unit="N"), 1.0),
 }
 
 RUN_KEYS: dict[str, Key] = {
     "duration": Key(number(0.0, 3600.0, exclusive_min=True, unit="s"), None),
     "record_rate": Key(number(1.0, 2000.0, unit="Hz"), 50.0),
+    "preroll": Key(number(0.0, 60.0, unit="s"), 1.0),
 }
 
 _TIME = number(0.0, 600.0, unit="s")

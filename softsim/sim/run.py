@@ -254,6 +254,7 @@ class Scene:
             slide_locked=self.slide_locked,
             slide_load=load,
             slide_range=slide_range,
+            hole=self.hole_radius is not None,
         )
 
 
@@ -358,7 +359,16 @@ def measure(scene: Scene, data: mujoco.MjData) -> Measurement:
     bending = segment_bending(rot)
     tip = scene.to_hole(data.site_xpos[scene.tip_site])
     ins = 0.0 if scene.slide_locked else float(data.qpos[scene.slide_qpos])
-    return Measurement(tip=tip, bending=bending, insertion=ins)
+    entry = None
+    if scene.hole_radius is not None:
+        body = scene.to_hole(data.xpos[scene.backbone_bodies])
+        z = body[:, 2]
+        cross = np.nonzero((z[:-1] < 0.0) & (z[1:] >= 0.0))[0]
+        if cross.size:
+            j = int(cross[0])
+            f = -z[j] / (z[j + 1] - z[j])
+            entry = body[j, :2] + f * (body[j + 1, :2] - body[j, :2])
+    return Measurement(tip=tip, bending=bending, insertion=ins, entry=entry)
 
 
 class _Stepper:
@@ -412,8 +422,63 @@ class _Stepper:
         data.ctrl[:] = rows[-1]
 
 
+def _record(
+    rec: dict[str, list[Any]],
+    scene: Scene,
+    data: mujoco.MjData,
+    meas: Measurement,
+    clean: bool = False,
+) -> None:
+    """Append one sample (NaNs zeroed with ``clean``, for the last sample of a failed run)."""
+    fix = np.nan_to_num if clean else (lambda v: v)
+    acts = scene.tendon_actuators
+    rec["time"].append(float(data.time))
+    rec["tip"].append(fix(meas.tip))
+    rec["qpos"].append(fix(data.qpos.copy()))
+    rec["qvel"].append(fix(data.qvel.copy()))
+    rec["backbone"].append(fix(scene.to_hole(data.xpos[scene.backbone_bodies])))
+    rec["bending"].append(fix(meas.bending))
+    rec["tlen"].append(fix(data.ten_length[scene.tendons].copy()))
+    rec["tten"].append(fix(-data.actuator_force[acts]))
+    rec["tcmd"].append(data.ctrl[acts].copy())
+    rec["ins"].append(float(fix(meas.insertion)))
+
+
+def _collect_contacts(
+    scene: Scene,
+    data: mujoco.MjData,
+    out: dict[str, list[Any]],
+    time_offset: float,
+    force6: np.ndarray,
+) -> int:
+    """Append the arm-environment contacts of the current state; returns the floor contacts."""
+    m = scene.model
+    arm_geom = scene.arm_geom
+    con = data.contact
+    g = con.geom[: data.ncon]
+    a_first = arm_geom[g[:, 0]]
+    other = np.where(a_first, g[:, 1], g[:, 0])
+    armg = np.where(a_first, g[:, 0], g[:, 1])
+    touching = arm_geom[g[:, 0]] ^ arm_geom[g[:, 1]]
+    t = float(data.time) + time_offset
+    for c in np.nonzero(touching & scene.env_geom[other])[0]:
+        mujoco.mj_contactForce(m, data, int(c), force6)
+        out["time"].append(t)
+        out["g1"].append(scene.geom_names[armg[c]])
+        out["g2"].append(scene.geom_names[other[c]])
+        out["b1"].append(scene.body_names[m.geom_bodyid[armg[c]]])
+        out["b2"].append(scene.body_names[m.geom_bodyid[other[c]]])
+        out["pen"].append(max(0.0, -float(con.dist[c])))
+        out["force"].append(abs(float(force6[0])))
+        out["pos"].append(scene.to_hole(con.pos[c]))
+    return int(np.sum(touching & scene.floor_geom[other]))
+
+
+_WARNING_INDEX = np.array([int(w) for w in INSTABILITY_WARNINGS])
+
+
 def _warning_counts(data: mujoco.MjData) -> list[int]:
-    return [int(data.warning[w].number) for w in INSTABILITY_WARNINGS]
+    return data.warning.number[_WARNING_INDEX].tolist()
 
 
 def run(
@@ -427,6 +492,7 @@ def run(
     gains: Gains | None = None,
     progress: bool = True,
     scenario: Any | None = None,
+    preroll: float = 1.0,
 ) -> Trajectory:
     """Drive the scene along the plan with a controller and record what the physics did.
 
@@ -440,6 +506,9 @@ def run(
         gains: closed-loop gains when ``controller`` is a name.
         progress: print a progress line on stderr.
         scenario: the :class:`softsim.scenario.Scenario`, stored in the trajectory's metadata.
+        preroll: seconds simulated before t = 0 with the plan held at its start and the
+            controller running, so the run starts from rest under gravity rather than from the
+            undeformed model (not recorded; contacts in it are, at negative times).
     Returns:
         The :class:`Trajectory`; ``meta["status"]`` is ``"completed"`` or why the run stopped.
     """
@@ -453,6 +522,8 @@ def run(
             f"run: the plan needs the insertion slide {want}, the scene has it "
             f"{'locked' if scene.slide_locked else 'free'}"
         )
+    if not (math.isfinite(preroll) and preroll >= 0):
+        raise InputError(f"preroll: expected a number of seconds >= 0, got {preroll!r}")
     if not (math.isfinite(record_rate) and record_rate > 0):
         raise InputError(f"record_rate: expected a positive number of Hz, got {record_rate!r}")
     m = scene.model
@@ -491,33 +562,18 @@ def run(
         k: [] for k in ("time", "g1", "g2", "b1", "b2", "pen", "force", "pos")
     }
     floor_contacts = 0
-    arm_geom, env_geom, floor_geom = scene.arm_geom, scene.env_geom, scene.floor_geom
     force6 = np.zeros(6)
-    acts, tendons = scene.tendon_actuators, scene.tendons
+    acts = scene.tendon_actuators
     status, stop_time, stop_reason = "completed", None, None
     warnings0 = _warning_counts(data)
     stepper = _Stepper(scene, steps_per_tick)
     label = f"softsim run {scene.name} ({controller.name})"
     bar = _Progress(label, total, progress)
 
-    wall0 = _time.perf_counter()
-    for k in range(n_ticks + 1):
-        need = controller.needs_measurement or k % record_every == 0 or k == n_ticks
-        meas = measure(scene, data) if need else None
-        if k % record_every == 0 or k == n_ticks:
-            rec["time"].append(float(data.time))
-            rec["tip"].append(meas.tip)
-            rec["qpos"].append(data.qpos.copy())
-            rec["qvel"].append(data.qvel.copy())
-            rec["backbone"].append(scene.to_hole(data.xpos[scene.backbone_bodies]))
-            rec["bending"].append(meas.bending)
-            rec["tlen"].append(data.ten_length[tendons].copy())
-            rec["tten"].append(-data.actuator_force[acts])
-            rec["tcmd"].append(data.ctrl[acts].copy())
-            rec["ins"].append(meas.insertion)
-        if k == n_ticks:
-            break
-        cmd = controller.command(float(data.time), meas)
+    def advance(t_plan: float, meas: Measurement | None, time_offset: float) -> str | None:
+        """One control tick: command, physics steps, stability check, contacts."""
+        nonlocal floor_contacts
+        cmd = controller.command(t_plan, meas)
         data.ctrl[acts] = cmd.tendons
         if cmd.slide is not None:
             data.ctrl[scene.slide_actuator] = cmd.slide
@@ -525,48 +581,46 @@ def run(
         warn = _warning_counts(data)
         if warn != warnings0 or not np.isfinite(data.qacc).all():
             bad = [
-                w for w, a, b in zip(INSTABILITY_WARNINGS, warn, warnings0, strict=True) if a > b
+                w for w, x, y in zip(INSTABILITY_WARNINGS, warn, warnings0, strict=True) if x > y
             ]
-            cause = bad[0].name if bad else "NaN in the state"
+            return bad[0].name if bad else "NaN in the state"
+        if data.ncon:
+            floor_contacts += _collect_contacts(scene, data, contacts, time_offset, force6)
+        return None
+
+    wall0 = _time.perf_counter()
+    cause = None
+    n_pre = math.ceil(preroll / tick - 1e-9) if preroll > 0.0 else 0
+    for _ in range(n_pre):
+        meas = measure(scene, data) if controller.needs_measurement else None
+        cause = advance(0.0, meas, -n_pre * tick)
+        if cause is not None:
+            break
+    if cause is None:
+        data.time = 0.0
+    else:
+        stop_time = float(data.time) - n_pre * tick
+        stop_reason = cause
+        status = f"unstable during the pre-roll: {cause} at t = {stop_time:.4f} s"
+    for k in range(n_ticks + 1) if cause is None else ():
+        need = controller.needs_measurement or k % record_every == 0 or k == n_ticks
+        meas = measure(scene, data) if need else None
+        if k % record_every == 0 or k == n_ticks:
+            _record(rec, scene, data, meas)
+        if k == n_ticks:
+            break
+        cause = advance(float(data.time), meas, 0.0)
+        if cause is not None:
             stop_time = float(data.time)
             stop_reason = cause
             status = f"unstable: {cause} at t = {stop_time:.4f} s"
             break
-        if data.ncon:
-            con = data.contact
-            g = con.geom[: data.ncon]
-            a_first = arm_geom[g[:, 0]]
-            other = np.where(a_first, g[:, 1], g[:, 0])
-            armg = np.where(a_first, g[:, 0], g[:, 1])
-            touching = arm_geom[g[:, 0]] ^ arm_geom[g[:, 1]]
-            floor_contacts += int(np.sum(touching & floor_geom[other]))
-            for c in np.nonzero(touching & env_geom[other])[0]:
-                mujoco.mj_contactForce(m, data, int(c), force6)
-                contacts["time"].append(float(data.time))
-                contacts["g1"].append(scene.geom_names[armg[c]])
-                contacts["g2"].append(scene.geom_names[other[c]])
-                contacts["b1"].append(scene.body_names[m.geom_bodyid[armg[c]]])
-                contacts["b2"].append(scene.body_names[m.geom_bodyid[other[c]]])
-                contacts["pen"].append(max(0.0, -float(con.dist[c])))
-                contacts["force"].append(abs(float(force6[0])))
-                contacts["pos"].append(scene.to_hole(con.pos[c]))
         bar.update(float(data.time))
     wall = _time.perf_counter() - wall0
     bar.close(float(data.time))
     if status != "completed":
-        rec_len = len(rec["time"])
-        if rec_len == 0 or rec["time"][-1] < stop_time:
-            meas = measure(scene, data)
-            rec["time"].append(float(data.time))
-            rec["tip"].append(np.nan_to_num(meas.tip))
-            rec["qpos"].append(np.nan_to_num(data.qpos.copy()))
-            rec["qvel"].append(np.nan_to_num(data.qvel.copy()))
-            rec["backbone"].append(np.nan_to_num(scene.to_hole(data.xpos[scene.backbone_bodies])))
-            rec["bending"].append(np.nan_to_num(meas.bending))
-            rec["tlen"].append(np.nan_to_num(data.ten_length[tendons].copy()))
-            rec["tten"].append(np.nan_to_num(-data.actuator_force[acts]))
-            rec["tcmd"].append(data.ctrl[acts].copy())
-            rec["ins"].append(float(np.nan_to_num(meas.insertion)))
+        if not rec["time"] or rec["time"][-1] < float(data.time):
+            _record(rec, scene, data, measure(scene, data), clean=True)
     elif plan.status != "completed":
         status = f"plan incomplete: {plan.status}"
 
@@ -589,6 +643,7 @@ def run(
         "stop_reason": stop_reason,
         "wall_time_s": wall,
         "sim_time_s": float(data.time),
+        "preroll_s": n_pre * tick,
         "plan_time_s": plan.plan_time_s,
         "plan_kind": plan.kind,
         "plan_status": plan.status,
@@ -651,7 +706,12 @@ def run_scenario(
     plan = from_scenario(scenario)
     scene = build_scene(scenario)
     c = scenario.control
-    gains = Gains(tip_gain=c["tip_gain"], shape_gain=c["shape_gain"], pretension=c["pretension"])
+    gains = Gains(
+        tip_gain=c["tip_gain"],
+        shape_gain=c["shape_gain"],
+        entry_gain=c["entry_gain"],
+        pretension=c["pretension"],
+    )
     ctrl = make(controller or scenario.controller, gains, c["rate"])
     traj = run(
         scene,
@@ -661,6 +721,7 @@ def run_scenario(
         record_rate=scenario.run["record_rate"],
         progress=progress,
         scenario=scenario,
+        preroll=scenario.run["preroll"],
     )
     report = metrics.report(traj)
     report["expectations"] = check_expectations(report, scenario.expect)

@@ -1,0 +1,59 @@
+"""Every shipped scenario with every controller: tip, shape, hole and contact metrics, speed.
+
+Run: ``.venv/bin/python benchmarks/scenarios.py [--controllers a,b] [--scenarios x,y]``. Prints a
+markdown table (mm in the columns that say so); the real-time factor is measured on this machine
+with one thread and the physics, control and recording all included.
+"""
+
+from __future__ import annotations
+
+import argparse
+import platform
+import time
+
+from softsim import scenario
+from softsim.control import CONTROLLERS
+from softsim.sim.run import run_scenario
+
+COLUMNS = (
+    ("status", "status", "{}"),
+    ("tip_error_final_mm", "tip final (mm)", "{:.3f}"),
+    ("tip_error_rms_mm", "tip RMS (mm)", "{:.3f}"),
+    ("tip_error_max_mm", "tip max (mm)", "{:.2f}"),
+    ("shape_error_max_mm", "shape max (mm)", "{:.2f}"),
+    ("hole_clearance_min_mm", "hole clearance (mm)", "{:.2f}"),
+    ("nesf_contacts", "NESF contacts", "{}"),
+    ("nesf_penetration_max_mm", "penetration (mm)", "{:.3f}"),
+    ("hole_rim_contacts", "rim contacts", "{}"),
+    ("tendon_tension_max_N", "T max (N)", "{:.0f}"),
+    ("realtime_factor", "real time (x)", "{:.1f}"),
+)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--controllers", default=",".join(CONTROLLERS))
+    ap.add_argument("--scenarios", default="")
+    args = ap.parse_args()
+    names = [s for s in args.scenarios.split(",") if s] or [p.stem for p in scenario.shipped()]
+    print(f"machine: {platform.processor() or platform.machine()}, {platform.python_version()}")
+    head = ["scenario", "controller"] + [c[1] for c in COLUMNS] + ["marks"]
+    print("| " + " | ".join(head) + " |")
+    print("|" + "---|" * len(head))
+    for name in names:
+        sc = scenario.load(name)
+        for ctrl in args.controllers.split(","):
+            t0 = time.perf_counter()
+            _, rep = run_scenario(sc, controller=ctrl, progress=False)
+            del t0
+            cells = [name, ctrl]
+            for key, _, fmt in COLUMNS:
+                v = rep.get(key)
+                cells.append("n/a" if v is None else fmt.format(v))
+            marks = "met" if rep["passed"] else "missed"
+            cells.append(marks if rep["expectations"] else "-")
+            print("| " + " | ".join(cells) + " |", flush=True)
+
+
+if __name__ == "__main__":
+    main()

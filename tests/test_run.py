@@ -1,0 +1,239 @@
+"""Shortened versions of every shipped scenario run and meet their marks; runs are deterministic.
+
+The shortened runs keep each scenario's arm, environment, gravity and plan shape and only make the
+motions quicker and the holds shorter (1 s of settling), so the marks of the issue still apply:
+tip within 1 mm of every paper target, within 2 mm at the end of the line and the arc, and the
+pipe crossing completed with the tip within 2 mm, no more than 0.5 mm penetration and no contact
+with the hole rim.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from softsim import cli, metrics, scenario
+from softsim.plan import point_to_point
+from softsim.sim.run import build_scene, run, run_scenario
+from softsim.trajectory import Trajectory
+
+SHORTER = {
+    "paper_targets": {"plan": {"move_time": 1.2, "settle_time": 1.0}, "run": {"preroll": 0.5}},
+    "straight_line": {
+        "plan": {
+            "samples": 21,
+            "approach_time": 1.2,
+            "hold_time": 0.3,
+            "duration": 2.0,
+            "settle_time": 1.0,
+        },
+        "run": {"preroll": 0.5},
+    },
+    "curved_arc": {
+        "plan": {
+            "samples": 21,
+            "approach_time": 1.2,
+            "hold_time": 0.3,
+            "duration": 2.0,
+            "settle_time": 1.0,
+        },
+        "run": {"preroll": 0.5},
+    },
+    "pipe_crossing": {
+        "plan": {"speed": 0.1, "du": 0.01, "settle_time": 1.0},
+        "run": {"preroll": 0.5},
+    },
+    "pipe_crossing_horizontal": {
+        "plan": {"speed": 0.1, "du": 0.01, "settle_time": 1.0},
+        "run": {"preroll": 0.5},
+    },
+}
+
+
+def shortened(name: str) -> scenario.Scenario:
+    return scenario.load(name).replace(**SHORTER[name])
+
+
+def test_every_shipped_scenario_has_a_shortened_version() -> None:
+    assert {p.stem for p in scenario.shipped()} == set(SHORTER)
+
+
+@pytest.fixture(scope="module")
+def reports() -> dict[str, tuple]:
+    out = {}
+    for name in SHORTER:
+        out[name] = run_scenario(shortened(name), progress=False)
+    return out
+
+
+@pytest.mark.parametrize("name", ["paper_targets", "straight_line", "curved_arc", "pipe_crossing"])
+def test_shortened_scenario_meets_its_marks(reports, name: str) -> None:
+    _, rep = reports[name]
+    assert rep["status"] == "completed"
+    assert rep["expectations"], "the shipped scenario sets its marks in [expect]"
+    missed = [e for e in rep["expectations"] if not e["ok"]]
+    assert not missed, missed
+    assert rep["passed"]
+
+
+def test_paper_targets_each_target_within_1_mm(reports) -> None:
+    traj, rep = reports["paper_targets"]
+    at = rep["tip_error_at_targets_mm"]
+    assert len(at) == 3
+    assert max(at) <= 1.0
+    # the targets are recorded in the hole frame: base frame shifted by -L_tot along z
+    np.testing.assert_allclose(
+        traj.targets, np.array([[0.4, 0.3, 0.4], [0.4, 0.3, 0.3], [0.4, 0.3, 0.2]]) - [0, 0, 0.75]
+    )
+
+
+def test_pipe_crossing_passes_the_hole_without_touching_its_rim(reports) -> None:
+    traj, rep = reports["pipe_crossing"]
+    assert rep["hole_rim_contacts"] == 0
+    assert rep["nesf_penetration_max_mm"] <= 0.5
+    assert rep["hole_clearance_min_mm"] > 0.0
+    # the run reached the end of the path: state D, tip at the inspection point
+    assert traj.state[-1] == "D"
+    assert np.linalg.norm(traj.tip_position[-1] - traj.targets[-1]) < 0.002
+    assert traj.insertion[-1] == pytest.approx(traj.insertion_reference[-1], abs=0.002)
+
+
+def test_horizontal_crossing_runs_to_the_end(reports) -> None:
+    traj, rep = reports["pipe_crossing_horizontal"]
+    assert rep["status"] == "completed"
+    assert traj.time[-1] == pytest.approx(traj.checkpoint_time[-1], abs=0.03)
+    for key in ("tip_error_final_mm", "hole_clearance_min_mm", "nesf_penetration_max_mm"):
+        assert rep[key] is not None and math.isfinite(rep[key])
+
+
+def test_recorded_frames_and_planned_backbone_agree_with_the_kinematics(reports) -> None:
+    traj, _ = reports["straight_line"]
+    # the planned backbone starts at the base, L_tot behind the hole, and ends at the planned tip
+    np.testing.assert_allclose(
+        traj.backbone_planned[:, 0], [[0.0, 0.0, -0.75]] * traj.n_samples, atol=1e-12
+    )
+    assert traj.backbone_arclength[0] == pytest.approx(0.0)
+    assert traj.backbone_arclength[-1] == pytest.approx(0.75)
+    # the line's reference: the tip reference lies on the path polyline throughout the motion
+    d, _ = metrics.point_polyline_distance(
+        traj.tip_reference[traj.time > 1.5 + 0.3], traj.path_points
+    )
+    assert d.max() < 1e-4
+
+
+def test_runs_are_deterministic() -> None:
+    sc = shortened("pipe_crossing").replace(run={"duration": 1.5})
+    a, ra = run_scenario(sc, progress=False)
+    b, rb = run_scenario(sc, progress=False)
+    for name in ("time", "tip_position", "qpos", "tendon_tension", "contact_time"):
+        np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
+    for key in ("tip_error_rms_mm", "shape_error_max_mm", "tendon_tension_max_N"):
+        assert ra[key] == rb[key]
+
+
+def test_open_loop_undershoots_where_closed_loop_meets_the_target() -> None:
+    """The continuous CC map asks for longer tendons than the disc chain needs (chords are shorter
+    than arcs), so the open-loop arm is slack and sags under gravity."""
+    sc = shortened("paper_targets").replace(plan={"targets": [[0.4, 0.3, 0.4]]})
+    _, open_rep = run_scenario(sc, controller="open_loop", progress=False)
+    _, closed_rep = run_scenario(sc, controller="closed_loop", progress=False)
+    assert closed_rep["tip_error_final_mm"] <= 1.0
+    assert open_rep["tip_error_final_mm"] > 5.0 * max(closed_rep["tip_error_final_mm"], 1.0)
+
+
+def test_instability_stops_the_run_with_time_and_cause() -> None:
+    sc = scenario.load("paper_targets")
+    scene = build_scene(sc)
+    scene.model.opt.timestep = 0.05  # far beyond what the stiff tendon servos allow
+    plan = point_to_point([[0.4, 0.3, 0.4]], sc.arm, 1.0, 0.5)
+    traj = run(scene, plan, "closed_loop", progress=False, preroll=0.0, control_rate=20.0)
+    assert traj.status.startswith("unstable: ")
+    stop = traj.meta["stop_time"]
+    assert 0.0 < stop < plan.end_time
+    assert traj.meta["stop_reason"] in traj.status
+    assert np.all(np.isfinite(traj.tip_position))
+    assert traj.time[-1] == pytest.approx(stop)
+
+
+def test_record_rate_is_honoured() -> None:
+    sc = shortened("paper_targets").replace(run={"duration": 0.5, "record_rate": 20.0})
+    traj, _ = run_scenario(sc, progress=False)
+    assert np.diff(traj.time) == pytest.approx(np.full(traj.n_samples - 1, 0.05))
+
+
+def write_scenario(tmp_path, extra: str = "") -> str:
+    path = tmp_path / "tiny.toml"
+    path.write_text(
+        'description = "one short move"\n'
+        '[physics]\nplacement = "upright"\ntimestep = 0.004\n'
+        "[run]\npreroll = 0.2\n"
+        '[plan]\nkind = "targets"\ntargets = [[0.2, 0.1, 0.6]]\nmove_time = 0.6\n'
+        "settle_time = 0.6\n" + extra
+    )
+    return str(path)
+
+
+def test_cli_run_writes_report_trajectory_and_csv(tmp_path, capsys) -> None:
+    out = tmp_path / "out"
+    code = cli.main(
+        [
+            "run",
+            write_scenario(tmp_path, "[expect]\ntip_error_final_mm = 1.0\n"),
+            "--out",
+            str(out),
+            "--quiet",
+        ]
+    )
+    assert code == 0
+    report = json.loads((out / "report.json").read_text())
+    for key in (
+        "status",
+        "tip_error_final_mm",
+        "tip_error_rms_mm",
+        "tip_error_max_mm",
+        "shape_error_max_mm",
+        "hole_clearance_min_mm",
+        "nesf_contacts",
+        "nesf_penetration_max_mm",
+        "realtime_factor",
+        "plan_time_s",
+    ):
+        assert key in report
+    assert report["status"] == "completed"
+    lines = (out / "timeseries.csv").read_text().splitlines()
+    assert lines[0].startswith("time_s,tip_x_m")
+    traj = Trajectory.load(out / "trajectory.npz")
+    assert len(lines) == traj.n_samples + 1
+    assert traj.meta["scenario"]["plan"]["kind"] == "targets"
+    assert sorted(p.name for p in out.iterdir()) == [
+        "report.json",
+        "timeseries.csv",
+        "trajectory.npz",
+    ]
+
+
+def test_cli_run_fails_on_a_missed_mark_and_on_bad_input(tmp_path, capsys) -> None:
+    out = tmp_path / "out"
+    strict = write_scenario(tmp_path, "[expect]\ntip_error_rms_mm = 0.0\n")
+    assert cli.main(["run", strict, "--out", str(out), "--quiet"]) == 1
+    assert json.loads((out / "report.json").read_text())["passed"] is False
+    assert cli.main(["run", strict, "--out", str(out), "--duration", "-1", "--quiet"]) == 2
+    assert "--duration" in capsys.readouterr().err
+    assert cli.main(["run", "no_such_scenario", "--quiet"]) == 2
+
+
+def test_cli_duration_shortens_the_run(tmp_path) -> None:
+    out = tmp_path / "out"
+    cli.main(["run", write_scenario(tmp_path), "--out", str(out), "--duration", "0.3", "--quiet"])
+    report = json.loads((out / "report.json").read_text())
+    assert report["sim_time_s"] == pytest.approx(0.3, abs=0.011)
+
+
+def test_cli_list_shows_every_scenario(capsys) -> None:
+    assert cli.main(["list"]) == 0
+    lines = capsys.readouterr().out.strip().splitlines()
+    assert len(lines) == len(scenario.shipped())
+    assert any(line.startswith("pipe_crossing ") for line in lines)
