@@ -19,17 +19,19 @@ from softsim.paths import Path
 class Clearance:
     """Free space of the narrow-environment experiment, in the insertion frame.
 
-    A thin wall through ``hole_center`` normal to ``hole_axis`` with a round hole of
-    ``hole_radius`` (the entry hole; SPEC 7.5 measures it in the wall plane), and in front of the
-    wall a pipe of ``pipe_radius`` around the path (SPEC 7.4). Behind the wall (the side the arm
-    comes from) the space is free. Defaults: the paper's 30 mm hole at E and the 25 mm pipe of
-    SPEC 8.8.
+    A wall whose inner face passes through ``hole_center`` normal to ``hole_axis``, with a round
+    hole of ``hole_radius`` (the entry hole; SPEC 7.5 measures it in that plane), and in front of
+    the wall a pipe of ``pipe_radius`` around the path (SPEC 7.4). ``wall_thickness`` (default 0,
+    the thin wall of SPEC 7.5) makes the hole a cylinder reaching that far behind the face; the
+    body must stay inside it all along. Behind the wall (the side the arm comes from) the space is
+    free. Defaults: the paper's 30 mm hole at E and the 25 mm pipe of SPEC 8.8.
     """
 
     hole_center: tuple[float, float, float] = (0.0, 0.0, 0.0)
     hole_axis: tuple[float, float, float] = (0.0, 0.0, 1.0)
     hole_radius: float = 0.015
     pipe_radius: float = 0.025
+    wall_thickness: float = 0.0
 
     def __post_init__(self) -> None:
         c = _vec("Clearance.hole_center", self.hole_center)
@@ -50,6 +52,16 @@ class Clearance:
             if not math.isfinite(fv) or fv <= 0.0:
                 raise InputError(f"Clearance.{name}: expected a finite value > 0 m, got {v!r}")
             object.__setattr__(self, name, fv)
+        try:
+            t = float(self.wall_thickness)
+        except (TypeError, ValueError):
+            t = math.nan
+        if not math.isfinite(t) or t < 0.0:
+            raise InputError(
+                f"Clearance.wall_thickness: expected a finite value >= 0 m, "
+                f"got {self.wall_thickness!r}"
+            )
+        object.__setattr__(self, "wall_thickness", t)
 
     def check_arm(self, outer_radius: float) -> None:
         """Refuse free space the arm cannot fit into at all (radius not above r_out)."""
@@ -72,18 +84,8 @@ def _vec(name: str, value: object) -> np.ndarray:
     return v
 
 
-def entry_crossings(polyline: np.ndarray, clearance: Clearance) -> np.ndarray:
-    """Radial offsets (m) from the hole centre where a body polyline crosses the wall plane.
-
-    ``polyline`` is ``(..., p, 3)`` (ordered base to tip). The crossing point between two samples
-    on opposite sides is linearly interpolated (SPEC 7.5). Returns the largest offset per
-    polyline, ``(...)``; NaN where the polyline does not reach the plane.
-    """
-    x = np.asarray(polyline, dtype=float)
-    c = np.asarray(clearance.hole_center)
-    a = np.asarray(clearance.hole_axis)
-    rel = x - c
-    h = rel @ a
+def _plane_crossings(rel: np.ndarray, a: np.ndarray, h: np.ndarray) -> np.ndarray:
+    """Largest radial offset where the polyline crosses the plane h = 0 (-inf if it does not)."""
     h0, h1 = h[..., :-1], h[..., 1:]
     cross = (h0 <= 0.0) & (h1 >= 0.0) & ((h0 < 0.0) | (h1 > 0.0))
     cross |= (h0 >= 0.0) & (h1 <= 0.0) & ((h0 > 0.0) | (h1 < 0.0))
@@ -91,13 +93,34 @@ def entry_crossings(polyline: np.ndarray, clearance: Clearance) -> np.ndarray:
     lam = np.where(cross, -h0 / denom, 0.0)
     pt = rel[..., :-1, :] + lam[..., None] * (rel[..., 1:, :] - rel[..., :-1, :])
     radial = pt - (pt @ a)[..., None] * a
-    rho = np.linalg.norm(radial, axis=-1)
-    rho = np.where(cross, rho, -np.inf)
+    rho = np.where(cross, np.linalg.norm(radial, axis=-1), -np.inf)
     out = rho.max(axis=-1)
     # a tip that ends exactly in the plane (the start state) counts as a crossing there
     tip_on = np.abs(h[..., -1]) <= 1e-12
-    tip_rho = np.linalg.norm(rel[..., -1, :] - (h[..., -1])[..., None] * a, axis=-1)
-    out = np.where(tip_on, np.maximum(out, tip_rho), out)
+    tip_rho = np.linalg.norm(rel[..., -1, :] - (rel[..., -1, :] @ a)[..., None] * a, axis=-1)
+    return np.where(tip_on, np.maximum(out, tip_rho), out)
+
+
+def entry_crossings(polyline: np.ndarray, clearance: Clearance) -> np.ndarray:
+    """Radial offsets (m) from the hole axis where a body polyline passes the entry hole.
+
+    ``polyline`` is ``(..., p, 3)`` (ordered base to tip). The crossing point of the wall plane
+    between two samples on opposite sides is linearly interpolated (SPEC 7.5); with a wall
+    thickness, the crossing of the back face and every sample inside the wall count as well.
+    Returns the largest offset per polyline, ``(...)``; NaN where it does not reach the plane.
+    """
+    x = np.asarray(polyline, dtype=float)
+    c = np.asarray(clearance.hole_center)
+    a = np.asarray(clearance.hole_axis)
+    rel = x - c
+    h = rel @ a
+    out = _plane_crossings(rel, a, h)
+    t = clearance.wall_thickness
+    if t > 0.0:
+        out = np.maximum(out, _plane_crossings(rel, a, h + t))
+        inside = (h < 0.0) & (h > -t)
+        radial = np.linalg.norm(rel - h[..., None] * a, axis=-1)
+        out = np.maximum(out, np.where(inside, radial, -np.inf).max(axis=-1))
     return np.where(np.isfinite(out), out, np.nan)
 
 

@@ -298,3 +298,21 @@ def test_ftl_is_a_whole_body_least_squares_baseline(entry_arc_plans: dict) -> No
     assert ftl.metrics["body_deviation_max_m"] < head.metrics["body_deviation_max_m"]
     straight = follow(P.straight(0.2), method="ftl", du=0.01)
     assert straight.metrics["body_deviation_max_m"] < 1e-9
+
+
+def test_entry_crossing_of_a_tilted_line_through_a_thick_wall() -> None:
+    from softsim.pathmetrics import entry_crossings
+
+    # a straight body through the hole centre, tilted by alpha from the axis
+    alpha = 0.2
+    s = np.linspace(-0.3, 0.3, 61)
+    line = np.c_[s * math.sin(alpha), np.zeros_like(s), s * math.cos(alpha)]
+    assert entry_crossings(line, Clearance())[()] == pytest.approx(0.0, abs=1e-15)
+    # a 10 mm wall: the body is t tan(alpha) off the axis at the back face
+    thick = Clearance(wall_thickness=0.01)
+    assert entry_crossings(line, thick)[()] == pytest.approx(0.01 * math.tan(alpha), rel=1e-12)
+    # shifted 3 mm sideways: crossing 3 mm off the axis
+    shifted = line + np.array([0.003, 0.0, 0.0])
+    assert entry_crossings(shifted, Clearance())[()] == pytest.approx(0.003)
+    with pytest.raises(InputError, match="wall_thickness"):
+        Clearance(wall_thickness=-0.001)
