@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -17,6 +18,12 @@ from softsim.errors import InputError
 
 class DesignError(InputError):
     """A design parameter is out of range; the message names the field, value and expectation."""
+
+
+def _frozen(a: np.ndarray) -> np.ndarray:
+    """Mark an array read-only: cached design properties are shared by every caller."""
+    a.setflags(write=False)
+    return a
 
 
 def _positive(name: str, value: float) -> float:
@@ -231,32 +238,32 @@ class ArmDesign:
         """Total number of tendons (n * k)."""
         return self.n_segments * self.tendons_per_segment
 
-    @property
+    @cached_property
     def lengths(self) -> np.ndarray:
-        """Segment lengths as an array (m)."""
-        return np.asarray(self.segment_lengths, dtype=float)
+        """Segment lengths as a read-only array (m)."""
+        return _frozen(np.asarray(self.segment_lengths, dtype=float))
 
     @property
     def total_length(self) -> float:
         """L_tot, the arm's arc length (m)."""
         return float(sum(self.segment_lengths))
 
-    @property
+    @cached_property
     def angles(self) -> np.ndarray:
-        """Tendon hole angles as an (n, k) array (rad)."""
-        return np.asarray(self.tendon_angles, dtype=float)
+        """Tendon hole angles as a read-only (n, k) array (rad)."""
+        return _frozen(np.asarray(self.tendon_angles, dtype=float))
 
     @property
     def equal_lengths(self) -> bool:
         """True when all segments have the same length (exact head traction, SPEC 6.5)."""
         return bool(np.allclose(self.lengths, self.lengths[0], rtol=0.0, atol=1e-12))
 
-    @property
+    @cached_property
     def vertebra_spacing(self) -> np.ndarray:
         """Distance between neighbouring discs in each segment (m)."""
-        return self.lengths / self.vertebrae_per_segment
+        return _frozen(self.lengths / self.vertebrae_per_segment)
 
-    @property
+    @cached_property
     def antagonistic_pairs(self) -> bool:
         """True when every tendon has an opposite partner (k even, holes at beta and beta + pi)."""
         k = self.tendons_per_segment
