@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import argparse
 import platform
-import time
 
 from softsim import scenario
 from softsim.control import CONTROLLERS
@@ -34,18 +33,23 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--controllers", default=",".join(CONTROLLERS))
     ap.add_argument("--scenarios", default="")
+    ap.add_argument("--timestep", type=float, help="override the scenarios' physics timestep (s)")
+    ap.add_argument("--rate", type=float, help="override the scenarios' control rate (Hz)")
     args = ap.parse_args()
     names = [s for s in args.scenarios.split(",") if s] or [p.stem for p in scenario.shipped()]
     print(f"machine: {platform.processor() or platform.machine()}, {platform.python_version()}")
+    print(f"timestep override: {args.timestep}, control rate override: {args.rate}")
     head = ["scenario", "controller"] + [c[1] for c in COLUMNS] + ["marks"]
     print("| " + " | ".join(head) + " |")
     print("|" + "---|" * len(head))
     for name in names:
         sc = scenario.load(name)
+        if args.timestep:
+            sc = sc.replace(physics={"timestep": args.timestep})
+        if args.rate:
+            sc = sc.replace(control={"rate": args.rate})
         for ctrl in args.controllers.split(","):
-            t0 = time.perf_counter()
             _, rep = run_scenario(sc, controller=ctrl, progress=False)
-            del t0
             cells = [name, ctrl]
             for key, _, fmt in COLUMNS:
                 v = rep.get(key)

@@ -13,9 +13,10 @@ accepts a ``*_deg`` twin in degrees (never both):
     ``softsim.mjcf.EnvironmentDesign``, plus ``enabled`` (default true). No table = free space (the
     arm alone). The pipe follows the plan's path when the plan is a traction plan.
 ``[physics]``
-    ``gravity`` (m/s^2, 0 switches it off), ``placement`` (``"vertical"``: the insertion axis along
-    gravity, ``"horizontal"``: across it), ``timestep`` (s), ``integrator``, ``actuator``
-    (``"length"`` servos or ``"tension"`` motors on the tendons).
+    ``gravity`` (m/s^2, 0 switches it off), ``placement`` (``"vertical"``: insertion downwards,
+    gravity along the insertion axis; ``"horizontal"``: gravity across it; ``"upright"``: the
+    arm standing up, gravity against the insertion axis), ``timestep`` (s) and ``integrator``
+    (default: the MJCF builder's), ``actuator`` (``"length"`` servos or ``"tension"`` motors).
 ``[control]``
     ``controller`` (``"open_loop"``, ``"compensated"``, ``"closed_loop"``), ``rate`` (Hz) and the
     closed-loop gains ``tip_gain``, ``shape_gain``, ``entry_gain`` (1/s: tip, shape, and the body
@@ -72,7 +73,7 @@ PLAN_KINDS = ("targets", "line", "arc", "traction")
 TRACTION_METHODS = ("head", "relay", "ftl", "clearance")
 PLACEMENTS = ("vertical", "horizontal", "upright")
 ACTUATORS = ("length", "tension")
-INTEGRATORS = ("Euler", "RK4", "implicit", "implicitfast")
+INTEGRATORS = ("Euler", "RK4", "implicit", "implicitfast", "discrete")
 PATH_PIECES = ("straight", "arc", "helix", "spline")
 
 
@@ -366,14 +367,14 @@ def environment_class() -> type:
 PHYSICS_KEYS: dict[str, Key] = {
     "gravity": Key(number(0.0, 100.0, unit="m/s^2"), 9.81),
     "placement": Key(choice(PLACEMENTS), "vertical"),
-    "timestep": Key(number(1e-5, 0.01, exclusive_min=True, unit="s"), 0.002),
-    "integrator": Key(choice(INTEGRATORS), "implicitfast"),
+    "timestep": Key(number(1e-5, 0.01, exclusive_min=True, unit="s"), None),
+    "integrator": Key(choice(INTEGRATORS), None),
     "actuator": Key(choice(ACTUATORS), "length"),
 }
 
 CONTROL_KEYS: dict[str, Key] = {
     "controller": Key(choice(CONTROLLERS), DEFAULT_CONTROLLER),
-    "rate": Key(number(1.0, 2000.0, unit="Hz"), 100.0),
+    "rate": Key(number(1.0, 2000.0, unit="Hz"), 50.0),
     "tip_gain": Key(number(0.0, 100.0, unit="1/s"), 4.0),
     "shape_gain": Key(number(0.0, 100.0, unit="1/s"), 2.0),
     "entry_gain": Key(number(0.0, 100.0, unit="1/s"), 4.0),
@@ -565,7 +566,7 @@ class Scenario:
                 if k in _env_settable() and v is not None
             }
             out["environment"] = {"enabled": True, **env, **_plain(self.environment_table)}
-        out["physics"] = dict(self.physics)
+        out["physics"] = {k: v for k, v in self.physics.items() if v is not None}
         out["control"] = dict(self.control)
         out["run"] = {k: v for k, v in self.run.items() if v is not None}
         out["plan"] = _plain(self.plan)

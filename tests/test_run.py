@@ -12,6 +12,7 @@ from __future__ import annotations
 import json
 import math
 
+import mujoco
 import numpy as np
 import pytest
 
@@ -147,9 +148,12 @@ def test_open_loop_undershoots_where_closed_loop_meets_the_target() -> None:
 def test_instability_stops_the_run_with_time_and_cause() -> None:
     sc = scenario.load("paper_targets")
     scene = build_scene(sc)
-    scene.model.opt.timestep = 0.05  # far beyond what the stiff tendon servos allow
+    # an explicit integrator and discs with a thousandth of their inertia: the stiff chain's
+    # fastest mode is then far beyond what a 4 ms step can follow
+    scene.model.opt.integrator = mujoco.mjtIntegrator.mjINT_RK4
+    scene.model.body_inertia[:] *= 1e-3
     plan = point_to_point([[0.4, 0.3, 0.4]], sc.arm, 1.0, 0.5)
-    traj = run(scene, plan, "closed_loop", progress=False, preroll=0.0, control_rate=20.0)
+    traj = run(scene, plan, "closed_loop", progress=False, preroll=0.0)
     assert traj.status.startswith("unstable: ")
     stop = traj.meta["stop_time"]
     assert 0.0 < stop < plan.end_time
@@ -159,9 +163,12 @@ def test_instability_stops_the_run_with_time_and_cause() -> None:
 
 
 def test_record_rate_is_honoured() -> None:
-    sc = shortened("paper_targets").replace(run={"duration": 0.5, "record_rate": 20.0})
+    # 25 Hz = every second tick of the 50 Hz control; the run's end is always recorded
+    sc = shortened("paper_targets").replace(run={"duration": 0.48, "record_rate": 25.0})
     traj, _ = run_scenario(sc, progress=False)
-    assert np.diff(traj.time) == pytest.approx(np.full(traj.n_samples - 1, 0.05))
+    assert traj.meta["control_rate"] == pytest.approx(50.0)
+    assert np.diff(traj.time) == pytest.approx(np.full(traj.n_samples - 1, 0.04))
+    assert traj.time[-1] == pytest.approx(0.48)
 
 
 def write_scenario(tmp_path, extra: str = "") -> str:
