@@ -95,6 +95,7 @@ def run(du: float, repeats: int) -> list[dict]:
                     "status": status,
                     "steps": best.steps,
                     "t_mean_ms": 1e3 * m["solve_time_mean_s"],
+                    "t_median_ms": 1e3 * m["solve_time_median_s"],
                     "t_max_ms": 1e3 * m["solve_time_max_s"],
                     "wall_s": wall,
                     "tip_m": m["tip_error_max_m"],
@@ -122,17 +123,19 @@ def run(du: float, repeats: int) -> list[dict]:
 def table(rows: list[dict]) -> str:
     """Markdown table of the rows (mm and ms in the headers)."""
     head = (
-        "| path | method | status | steps | time/step mean (ms) | max (ms) | tip err max (m) "
+        "| path | method | status | steps | time/step mean (ms) | median (ms) | max (ms) "
+        "| tip err max (m) "
         "| junction err (mm) | body dev max (mm) (at d, m) | inside dev max (mm) "
         "| entry offset (mm) | hole clearance (mm) | pipe clearance (mm) | collision-free "
         "| clear up to u (m) |"
     )
-    sep = "|" + "---|" * 15
+    sep = "|" + "---|" * 16
     lines = [head, sep]
     for r in rows:
         lines.append(
             f"| {r['path']} | {r['method']} | {r['status']} | {r['steps']} "
-            f"| {r['t_mean_ms']:.3f} | {r['t_max_ms']:.2f} | {r['tip_m']:.1e} "
+            f"| {r['t_mean_ms']:.3f} | {r['t_median_ms']:.3f} | {r['t_max_ms']:.2f} "
+            f"| {r['tip_m']:.1e} "
             f"| {r['junction_mm']:.3f} | {r['dev_mm']:.2f} ({r['dev_depth_m']:.3f}) "
             f"| {r['inside_mm']:.2f} | {r['offset_mm']:.2f} | {r['hole_mm']:.2f} "
             f"| {r['pipe_mm']:.2f} | {'yes' if r['free'] else 'no'} | {r['until_m']:.3f} |"
@@ -157,6 +160,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     du = args.du if args.du is not None else (0.01 if args.quick else 0.005)
     pin = _pin_one_cpu()
+    load = os.getloadavg()[0]
     print(f"traction benchmark: du = {du * 1e3:g} mm, {pin}", file=sys.stderr)
     rows = run(du, repeats=1 if args.quick else 5)
     header = (
@@ -166,7 +170,9 @@ def main(argv: list[str] | None = None) -> int:
         f"(SPEC 8.8), arm outer radius 12.5 mm, 3 x 0.25 m segments. Body deviation is measured "
         f"on the extended path (the axis behind the hole included); inside deviation only for "
         f"the part in front of the wall. Time per step = solver time (metrics excluded); head "
-        f"and relay: best of 5 runs.\n\n"
+        f"and relay: the run with the best mean of 5. Load average at the start {load:.1f} on "
+        f"{os.cpu_count()} CPUs: on a shared machine single steps of a few ms are scheduler "
+        f"noise, the median is the robust figure.\n\n"
     )
     text = header + table(rows) + "\n"
     print(text)

@@ -719,5 +719,6 @@ def _build_plan(
     )
     st = plan.solve_time_s[1:]
     plan.metrics["solve_time_mean_s"] = float(st.mean()) if st.size else 0.0
+    plan.metrics["solve_time_median_s"] = float(np.median(st)) if st.size else 0.0
     plan.metrics["solve_time_max_s"] = float(st.max()) if st.size else 0.0
     return plan
