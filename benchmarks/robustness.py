@@ -1,0 +1,180 @@
+"""Robustness study: how each controller's tip error degrades -> ``results/robustness.md``.
+
+Runs the shipped sweep ``scenarios/sweeps/robustness.toml`` (the paper's three targets; stiffness
++-20%, tendon dry friction, a tip payload, sensor noise for the closed loop; see the file) through
+:mod:`softsim.sweep` on both cores, then tabulates, per perturbation and controller, the final tip
+error (the worst of the three targets after settling), the RMS tip error over the run and the
+change against the unperturbed run. The combined table goes to ``results/robustness.csv``
+(both under ``benchmarks/``).
+
+Run: ``.venv/bin/python benchmarks/robustness.py`` (``--resume`` reuses matching reports).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import shutil
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from softsim import sweep as sw  # noqa: E402
+
+SWEEP_FILE = ROOT / "scenarios" / "sweeps" / "robustness.toml"
+CONTROLLERS = ("open_loop", "compensated", "closed_loop")
+LABELS = {
+    "perturb.stiffness_scale": ("stiffness", lambda v: f"{(v - 1) * 100:+.0f}%"),
+    "perturb.tendon_frictionloss": ("tendon friction", lambda v: f"{v:g} N"),
+    "perturb.tip_payload": ("tip payload", lambda v: f"{v * 1e3:g} g"),
+    "perturb.sensor_noise": ("sensor noise", lambda v: f"sigma {v * 1e3:g} mm"),
+}
+
+
+def cpu_name() -> str:
+    """The CPU model from /proc/cpuinfo (platform.processor() elsewhere) and the core count."""
+    name = platform.processor() or "unknown CPU"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                name = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return f"{name}, {os.cpu_count()} cores"
+
+
+def perturbation_of(row: sw.Row) -> tuple[str, Any]:
+    """(perturb key or "nominal", value) of a variant."""
+    keys = [k for k in row.variant.params if k.startswith("perturb.")]
+    if not keys:
+        return "nominal", None
+    return keys[0], row.variant.params[keys[0]]
+
+
+def _f(value: Any, digits: int = 3) -> str:
+    return "-" if value is None else f"{value:.{digits}f}"
+
+
+def table(rows: list[sw.Row]) -> list[str]:
+    """Perturbations down, controllers across: final / RMS tip error and change from nominal."""
+    by: dict[tuple[str, Any], dict[str, sw.Row]] = {}
+    for row in rows:
+        by.setdefault(perturbation_of(row), {})[row.variant.params["control.controller"]] = row
+    nominal = by.get(("nominal", None), {})
+    head = "| perturbation | " + " | ".join(
+        f"{c}: tip final (mm) / change / RMS (mm)" for c in CONTROLLERS
+    )
+    lines = [head + " |", "|---|" + "---|" * len(CONTROLLERS)]
+    for (key, value), per in by.items():
+        label = (
+            "none (nominal)" if key == "nominal" else f"{LABELS[key][0]} {LABELS[key][1](value)}"
+        )
+        cells = []
+        for c in CONTROLLERS:
+            row = per.get(c)
+            if row is None:
+                cells.append("(no effect: measures nothing)" if key.endswith("noise") else "-")
+                continue
+            if row.error:
+                cells.append(f"failed: {row.error}")
+                continue
+            r = row.report
+            base = nominal.get(c)
+            change = "-"
+            if base is not None and not base.error and key != "nominal":
+                d = r["tip_error_final_mm"] - base.report["tip_error_final_mm"]
+                change = f"{d:+.3f}"
+            status = "" if r["status"] == "completed" else f" ({r['status']})"
+            cells.append(
+                f"{_f(r['tip_error_final_mm'])} / {change} / {_f(r['tip_error_rms_mm'])}{status}"
+            )
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def extremes(rows: list[sw.Row]) -> list[str]:
+    """Shape error, peak tension and slack events of every variant (the second table)."""
+    lines = [
+        "| controller | perturbation | shape error max (mm) | tension max (N) | slack events "
+        "| tip error at the three targets (mm) |",
+        "|---|---|---|---|---|---|",
+    ]
+    for row in rows:
+        if row.error:
+            continue
+        key, value = perturbation_of(row)
+        label = "nominal" if key == "nominal" else f"{LABELS[key][0]} {LABELS[key][1](value)}"
+        r = row.report
+        at = ", ".join(f"{v:.3f}" for v in r.get("tip_error_at_targets_mm") or [])
+        lines.append(
+            f"| {row.variant.params['control.controller']} | {label} | "
+            f"{_f(r.get('shape_error_max_mm'))} | {_f(r.get('tendon_tension_max_N'), 1)} | "
+            f"{r.get('tendon_slack_events', '-')} | {at} |"
+        )
+    return lines
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the sweep, write robustness.md and robustness.csv, print the table."""
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--resume", action="store_true", help="reuse matching variant reports")
+    ap.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results")
+    args = ap.parse_args(argv)
+    sweep = sw.load_sweep_file(SWEEP_FILE)
+    t0 = time.perf_counter()
+    runs = args.out / "tmp" / "robustness"
+    result = sw.run(sweep, runs, workers=args.workers, force=not args.resume)
+    wall = time.perf_counter() - t0
+    shutil.copyfile(result.csv, args.out / ".robustness.csv.tmp")
+    os.replace(args.out / ".robustness.csv.tmp", args.out / "robustness.csv")
+    lines = [
+        "# Robustness: how each controller's tip error degrades",
+        "",
+        f"Generated by `benchmarks/robustness.py` on {cpu_name()}, Python "
+        f"{platform.python_version()}, {args.workers} worker processes, {wall:.0f} s for "
+        f"{len(result.rows)} variants ({len(result.resumed)} reused); other jobs may have shared "
+        "the machine.",
+        "",
+        "The sweep `scenarios/sweeps/robustness.toml` on the `paper_targets` scenario (the three "
+        "targets in turn, 2 s quintic moves, 2 s settling, upright arm, gravity on). One factor "
+        "at a time, each a change of the simulated physics that the controllers are not told "
+        "about (their feed-forward keeps the nominal stiffness and masses):",
+        "",
+        "- stiffness +-20%: every joint stiffness (EI/h, GJ/h) and its damping scaled;",
+        "- tendon friction: MuJoCo dry friction (`frictionloss`) on every tendon. The generated "
+        "arm and the scenario files have no tendon friction parameter, so this is an added "
+        "disturbance of 1 N and 4 N, not a +-20% change of an existing value;",
+        "- tip payload: a point mass at the tip site;",
+        "- sensor noise: Gaussian noise on what the closed loop measures each tick (sigma on the "
+        "tip, sigma / L_i on each segment's bending vector); the other two controllers measure "
+        "nothing, so it cannot change them (not run).",
+        "",
+        "'tip final' is the worst of the three targets at the end of its settling hold; 'change' "
+        "is against the same controller unperturbed; RMS is over the whole run (moves included).",
+        "",
+        *table(result.rows),
+        "",
+        "Shape error, tendon load and the three targets separately:",
+        "",
+        *extremes(result.rows),
+        "",
+        f"Every variant's report: `{runs.relative_to(ROOT) if runs.is_relative_to(ROOT) else runs}"
+        "/<variant>/report.json`; the combined table: `robustness.csv`. Reproduce with "
+        "`softsim sweep --file scenarios/sweeps/robustness.toml`.",
+        "",
+    ]
+    md = "\n".join(lines)
+    sw.write_atomic(args.out / "robustness.md", md)
+    print(md)
+    return 0 if not result.failed else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
