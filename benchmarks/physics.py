@@ -402,6 +402,7 @@ def main() -> None:
     fd, tmp = tempfile.mkstemp(dir=args.output.parent, prefix=".physics.")
     with os.fdopen(fd, "w") as fh:
         fh.write("\n".join(lines) + "\n")
+    os.chmod(tmp, 0o644)
     os.replace(tmp, args.output)
     print(f"\nwrote {args.output}")
 
