@@ -47,14 +47,15 @@ CONTROLLERS = ("open_loop", "compensated", "closed_loop")
 DEFAULT_CONTROLLER = "closed_loop"
 """The controller that meets the scenario targets (see the notes' per-controller table)."""
 
-GRAVITY_SECTIONS = 9
-"""Sections per segment at which the gravity moment is evaluated and averaged."""
 JACOBIAN_DAMPING = 1e-2
 """Damping of the tip-Jacobian pseudo-inverse (m): limits corrections near singular poses."""
 CORRECTION_LIMIT = 0.35
 """Largest integral correction of one bending-vector component (rad), an anti-windup bound."""
 SLIDE_CORRECTION_LIMIT = 0.02
 """Largest integral correction of the slide (m)."""
+TENSION_GAIN_SCALE = 0.5
+"""Closed-loop gains are scaled by this with tension motors: without the length servos' stiffness
+the arm is a slow, compliant plant and the full gains make the integral loop ring."""
 SLIDE_WEIGHT = 25.0
 """Weight of the slide in the closed loop's pseudo-inverse relative to a bending component: the
 tip moves along the insertion axis by the slide rather than by bending the arm."""
@@ -106,56 +107,6 @@ def tendon_directions(design: ArmDesign) -> np.ndarray:
     return np.stack([np.cos(a), np.sin(a)], axis=-1)
 
 
-def distribute_moment(moment: np.ndarray, design: ArmDesign, pretension: float = 0.0) -> np.ndarray:
-    """Pull-only tensions of each segment's tendons that make a given bending moment.
-
-    ``moment`` is ``(..., n, 2)``: the moment the tendons anchored at each segment must add, in
-    bending coordinates (a moment along (cos a, sin a) bends towards angle a). The two tendons whose
-    hole angles bracket the moment's direction share it (the least total tension of any pull-only
-    solution); a symmetric tendon set also gets ``pretension`` on every tendon (it adds no moment).
-
-    Returns:
-        ``(..., n, k)`` tensions (N), >= 0.
-    """
-    m = np.asarray(moment, float)
-    r = design.pitch_radius
-    beta = np.mod(design.angles, 2.0 * math.pi)
-    n, k = beta.shape
-    out = np.zeros((*m.shape[:-1], k))
-    psi = np.mod(np.arctan2(m[..., 1], m[..., 0]), 2.0 * math.pi)
-    mag = np.hypot(m[..., 0], m[..., 1])
-    for i in range(n):
-        order = np.argsort(beta[i])
-        b_sorted = beta[i, order]
-        nxt = np.roll(np.arange(k), -1)
-        gaps = np.mod(b_sorted[nxt] - b_sorted, 2.0 * math.pi)
-        rel = np.mod(psi[..., i, None] - b_sorted, 2.0 * math.pi)
-        inside = rel <= gaps + 1e-12
-        idx = np.argmax(inside, axis=-1)
-        a_idx = order[idx]
-        b_idx = order[nxt[idx]]
-        ba, bb = beta[i, a_idx], beta[i, b_idx]
-        gap = gaps[idx]
-        ok = gap < math.pi - 1e-9
-        s = np.sin(np.where(ok, gap, 1.0))
-        # m = r (Ta u_a + Tb u_b): solve the 2x2 system in closed form
-        ta = mag[..., i] * np.sin(bb - psi[..., i]) / (r * s)
-        tb = mag[..., i] * np.sin(psi[..., i] - ba) / (r * s)
-        # a gap wider than pi: the nearest tendon's projection (best pull-only approximation)
-        near_a = np.cos(psi[..., i] - ba) >= np.cos(psi[..., i] - bb)
-        proj = np.maximum(0.0, mag[..., i] * np.cos(psi[..., i] - np.where(near_a, ba, bb)) / r)
-        ta = np.where(ok, np.maximum(ta, 0.0), np.where(near_a, proj, 0.0))
-        tb = np.where(ok, np.maximum(tb, 0.0), np.where(near_a, 0.0, proj))
-        seg = np.zeros((*m.shape[:-2], k))
-        np.put_along_axis(seg, a_idx[..., None], ta[..., None], axis=-1)
-        np.put_along_axis(seg, b_idx[..., None], tb[..., None], axis=-1)
-        out[..., i, :] = seg
-    dirs = tendon_directions(design)
-    if pretension > 0.0 and np.all(np.linalg.norm(dirs.sum(axis=1), axis=-1) < 1e-9):
-        out = out + pretension
-    return out
-
-
 @dataclass(frozen=True)
 class MassModel:
     """Point masses of the arm's bodies at their arc lengths along the backbone (kg, m)."""
@@ -179,56 +130,78 @@ class MassModel:
         return cls(np.concatenate(m_list), np.concatenate(s_list))
 
 
-def tendon_moment(
-    config: np.ndarray,
+def chord_jacobians(bending: np.ndarray, design: ArmDesign, h: float = 1e-6) -> np.ndarray:
+    """d l / d w of the disc chain's tendon lengths (per-vertebra chord map), ``(..., n k, 2n)``."""
+    w = np.asarray(bending, float)
+    n = design.n_segments
+    eye = np.eye(2 * n).reshape(2 * n, n, 2) * h
+    lp = kin.chord_tendon_dl(kin.config_from_bending(w[..., None, :, :] + eye), design)
+    lm = kin.chord_tendon_dl(kin.config_from_bending(w[..., None, :, :] - eye), design)
+    d = (lp - lm).reshape(*w.shape[:-2], 2 * n, -1) / (2.0 * h)
+    return np.swapaxes(d, -1, -2)
+
+
+def gravity_forces(
+    bending: np.ndarray,
     design: ArmDesign,
     gravity_base: np.ndarray,
     masses: MassModel,
+    h: float = 1e-6,
 ) -> np.ndarray:
-    """Moment each segment's tendons must carry in total, bending coordinates, ``(..., n, 2)``.
+    """Generalised gravity force on the bending vectors, d/dw of sum_b m_b g . p_b, ``(..., 2n)``.
 
-    At a section at arc length s the backbone moment is EI kappa; the weight beyond it adds a moment
-    G(s) that the tendons need not supply, so their share is EI kappa - G(s). The tendons anchored
-    at or beyond a segment give a constant moment over it, so its best constant share is the mean
-    over ``GRAVITY_SECTIONS`` sections.
+    The mass points sit on the constant-curvature backbone at their arc lengths; the derivative is
+    by central differences.
+    """
+    from softsim.plan import backbone_points
+
+    w = np.asarray(bending, float)
+    n = design.n_segments
+    g = np.asarray(gravity_base, float)
+    lead = w.shape[:-2]
+    if not np.any(g):
+        return np.zeros((*lead, 2 * n))
+    eye = np.eye(2 * n).reshape(2 * n, n, 2) * h
+    both = np.concatenate([w[..., None, :, :] + eye, w[..., None, :, :] - eye], axis=-3)
+    flat = kin.config_from_bending(both.reshape(-1, n, 2))
+    depth = np.full(flat.shape[0], design.total_length)
+    pts = backbone_points(flat, depth, design, masses.arclength)
+    work = (pts @ g) @ masses.mass
+    work = work.reshape(*lead, 2, 2 * n)
+    return (work[..., 0, :] - work[..., 1, :]) / (2.0 * h)
+
+
+def stiffness_diagonal(design: ArmDesign) -> np.ndarray:
+    """Bending stiffness of each bending-vector component, EI / L_k (N m / rad), ``(2n,)``."""
+    return np.repeat(design.bending_stiffness / design.lengths, 2)
+
+
+def static_tensions(jac_l: np.ndarray, force: np.ndarray, pretension: float = 0.0) -> np.ndarray:
+    """Pull-only tensions T >= pretension with J_l^T T = force (least squares where impossible).
+
+    The statics of the chain in its bending vectors: tendon tension T does work -T dl, so it
+    exerts the generalised force -J_l^T T; ``force`` is what the tendons must supply (the elastic
+    force K w minus the gravity force). Non-negative least squares picks a basic solution: for
+    four tendons at 90 deg, the two beside the moment's direction, the least total tension.
 
     Args:
-        config: ``(..., n, 2)`` planned configurations (base frame).
-        gravity_base: gravity (m/s^2) in the arm base frame, ``(3,)``.
+        jac_l: ``(..., m, 2n)`` tendon-length Jacobians.
+        force: ``(..., 2n)``.
+    Returns:
+        ``(..., m)`` tensions (N).
     """
-    q = np.asarray(config, float)
-    lengths = design.lengths
-    n = design.n_segments
-    ei = design.bending_stiffness
-    kappa = kin.bending_vectors(q) / lengths[:, None]
-    elastic = ei * kappa
-    g = np.asarray(gravity_base, float)
-    if not np.any(g):
-        return elastic
-    frac = (np.arange(GRAVITY_SECTIONS) + 0.5) / GRAVITY_SECTIONS
-    edges = np.concatenate([[0.0], np.cumsum(lengths)])
-    sec_s = (edges[:-1, None] + lengths[:, None] * frac).reshape(-1)
-    frames = kin.chain_frames(q, lengths)
-    # section frames
-    seg_idx = np.repeat(np.arange(n), GRAVITY_SECTIONS)
-    u = lengths[seg_idx] * np.tile(frac, n)
-    local = kin.arc_transform(q[..., seg_idx, 0], q[..., seg_idx, 1], lengths[seg_idx], u)
-    sec = frames[..., seg_idx, :, :] @ local
-    # mass points
-    ms = np.clip(masses.arclength, 0.0, design.total_length)
-    m_idx = np.clip(np.searchsorted(edges, ms, side="right") - 1, 0, n - 1)
-    mloc = kin.arc_transform(q[..., m_idx, 0], q[..., m_idx, 1], lengths[m_idx], ms - edges[m_idx])
-    mpos = (frames[..., m_idx, :, :] @ mloc)[..., :3, 3]
-    weight = masses.mass[:, None] * g
-    beyond = (ms[None, :] > sec_s[:, None]).astype(float)
-    # M(s) = sum_b [p_b - p(s)] x w_b over bodies beyond s
-    lever = mpos[..., None, :, :] - sec[..., :, None, :3, 3]
-    torque = np.cross(lever, weight)
-    moment = np.einsum("...sbi,sb->...si", torque, beyond)
-    local_m = np.einsum("...sji,...sj->...si", sec[..., :3, :3], moment)
-    bend = np.stack([local_m[..., 1], -local_m[..., 0]], axis=-1)
-    mean_g = bend.reshape(*bend.shape[:-2], n, GRAVITY_SECTIONS, 2).mean(axis=-2)
-    return elastic - mean_g
+    from scipy.optimize import nnls
+
+    a = -np.swapaxes(np.asarray(jac_l, float), -1, -2)
+    f = np.asarray(force, float)
+    lead = f.shape[:-1]
+    a2 = a.reshape(-1, *a.shape[-2:])
+    f2 = f.reshape(-1, f.shape[-1])
+    out = np.empty((f2.shape[0], a.shape[-1]))
+    for i in range(f2.shape[0]):
+        rhs = f2[i] - pretension * a2[i].sum(axis=1)
+        out[i] = nnls(a2[i], rhs)[0] + pretension
+    return out.reshape(*lead, a.shape[-1])
 
 
 def feedforward_tension(
@@ -238,11 +211,26 @@ def feedforward_tension(
     masses: MassModel,
     pretension: float = 0.0,
 ) -> np.ndarray:
-    """Pull-only tendon tensions ``(..., n, k)`` (N) that hold a configuration (statics)."""
-    total = tendon_moment(config, design, gravity_base, masses)
-    per = total.copy()
-    per[..., :-1, :] -= total[..., 1:, :]
-    return distribute_moment(per, design, pretension)
+    """Pull-only tendon tensions ``(..., n k)`` (N) that hold configurations at rest.
+
+    Virtual work on the bending vectors w of the disc chain: K w (EI / L_k per segment) must be
+    supplied by the tendons, through the chain's own tendon Jacobian (the chord map), and by
+    gravity on the arm's masses.
+    """
+    w = kin.bending_vectors(np.asarray(config, float))
+    force = required_force(w, design, gravity_base, masses)
+    return static_tensions(chord_jacobians(w, design), force, pretension)
+
+
+def required_force(
+    bending: np.ndarray, design: ArmDesign, gravity_base: np.ndarray, masses: MassModel
+) -> np.ndarray:
+    """Generalised force the tendons must supply to hold w at rest, K w - Q_gravity, (..., 2n)."""
+    w = np.asarray(bending, float)
+    k = stiffness_diagonal(design)
+    lead = w.shape[:-2]
+    elastic = k * w.reshape(*lead, -1)
+    return elastic - gravity_forces(w, design, gravity_base, masses)
 
 
 def tip_jacobians(bending: np.ndarray, design: ArmDesign, h: float = 1e-6) -> np.ndarray:
@@ -489,10 +477,9 @@ class Compensated(Controller):
 
     def prepare(self, scene: SceneInfo, plan: Plan) -> None:
         design = scene.design
-        self._tff = feedforward_tension(
-            plan.config, design, scene.gravity_base, scene.masses, self.gains.pretension
-        ).reshape(plan.time.size, -1)
-        self._moment = tendon_moment(plan.config, design, scene.gravity_base, scene.masses)
+        self._jl = chord_jacobians(plan.bending, design)
+        self._force = required_force(plan.bending, design, scene.gravity_base, scene.masses)
+        self._tff = static_tensions(self._jl, self._force, self.gains.pretension)
         super().prepare(scene, plan)
         if scene.actuator == "length" and scene.tendon_kp > 0.0:
             self._dl = self._dl + scene.tendon_kv / scene.tendon_kp * _rate(self._dl, plan.time)
@@ -564,6 +551,7 @@ class ClosedLoop(Compensated):
             self._limit[-1] = SLIDE_CORRECTION_LIMIT
         self._dt = 1.0 / self.rate
         self._nw = 2 * n
+        self._scale = TENSION_GAIN_SCALE if scene.actuator == "tension" else 1.0
         self._entry = None
         if scene.hole and not scene.slide_locked:
             self._prepare_entry(plan, jac, weights)
@@ -609,7 +597,7 @@ class ClosedLoop(Compensated):
                 if np.all(np.isfinite(target)):
                     e_entry = target - measurement.entry
                     step = step + g.entry_gain * (self._entry_pinv[i] @ e_entry)
-            z = np.clip(self.z + self._dt * step, -self._limit, self._limit)
+            z = np.clip(self.z + self._dt * self._scale * step, -self._limit, self._limit)
             if not sc.slide_locked:
                 # anti-windup: no integration that pushes the slide command past its range
                 u = float(self._lerp(self._slide, i, a)) + z[nw]
@@ -624,12 +612,8 @@ class ClosedLoop(Compensated):
         if sc.actuator == "length":
             dl = self._lerp(self._dl, i, a) + self._a @ zw
             return Command(slide, self._to_ctrl(dl), self._dl_rate[i], float(self._slide_rate[i]))
-        moment = self._lerp(self._moment, i, a) + (
-            sc.design.bending_stiffness * zw.reshape(-1, 2) / sc.design.lengths[:, None]
-        )
-        per = moment.copy()
-        per[:-1] -= moment[1:]
-        tension = distribute_moment(per, sc.design, g.pretension).reshape(-1)
+        force = self._lerp(self._force, i, a) + stiffness_diagonal(sc.design) * zw
+        tension = static_tensions(self._jl[i], force, g.pretension)
         return Command(
             slide, self._tension_ctrl(tension), self._tff_rate[i], float(self._slide_rate[i])
         )
