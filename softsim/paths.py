@@ -548,8 +548,9 @@ class Path:
         k = min(near, nv)
         _, idx = tree.query(x, k=k)
         idx = np.asarray(idx).reshape(len(x), k)
-        a = np.concatenate([np.maximum(idx - 1, 0), idx], axis=1)  # chord starts
-        b = np.minimum(a + 1, nv - 1)
+        # chord starts: the chords on both sides of each near vertex (never past the last one)
+        a = np.clip(np.concatenate([idx - 1, idx], axis=1), 0, nv - 2)
+        b = a + 1
         pa, pb = poly[a], poly[b]
         ab = pb - pa
         L2 = np.einsum("mkj,mkj->mk", ab, ab)

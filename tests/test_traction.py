@@ -316,3 +316,20 @@ def test_entry_crossing_of_a_tilted_line_through_a_thick_wall() -> None:
     assert entry_crossings(shifted, Clearance())[()] == pytest.approx(0.003)
     with pytest.raises(InputError, match="wall_thickness"):
         Clearance(wall_thickness=-0.001)
+
+
+def test_any_number_of_segments() -> None:
+    # four 0.2 m segments: junction j|j+1 reaches E at d = sum of the later lengths (SPEC 6.4)
+    design = ArmDesign(segment_lengths=(0.2, 0.2, 0.2, 0.2))
+    path = P.join(P.straight(0.1), P.arc(0.4, 0.6 / 0.4))
+    head = follow(path, design)
+    relay = follow(path, design, method="relay")
+    assert head.status == relay.status == "completed"
+    assert head.config.shape == (head.steps + 1, 4, 2)
+    assert head.metrics["tip_error_max_m"] < 1e-9
+    assert head.metrics["junction_error_max_m"] < 0.1 * MM
+    assert relay.metrics["junction_error_max_m"] < 1e-9
+    for letter, bound in (("B", 0.2), ("C", 0.4), ("D", 0.6)):
+        i = head.state.index(letter)
+        assert head.depth[i - 1] < bound <= head.depth[i] + 1e-12
+    assert head.state[-1] == "E"
