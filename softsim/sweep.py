@@ -28,9 +28,10 @@ Keys
       ``frictionloss``; the generated arm has none);
     - ``perturb.tip_payload`` (kg): a point mass at the tip site, added to the last disc;
     - ``perturb.sensor_noise`` (m): zero-mean Gaussian noise on what a closed-loop controller
-      measures: sigma on each tip coordinate (and the insertion depth), sigma / L_i (rad) on each
-      component of segment i's bending vector; seeded by ``perturb.seed`` (default 0). The
-      feed-forward controllers measure nothing, so it cannot affect them.
+      measures: sigma on each tip coordinate, the insertion depth and the entry-plane crossing,
+      sigma / L_i (rad) on each component of segment i's bending vector; seeded by
+      ``perturb.seed`` (default 0). The feed-forward controllers measure nothing, so it cannot
+      affect them.
 
 Values
     ``KEY=V1,V2,...``, each value a TOML value (``6``, ``9.81``, ``true``, ``"text"``,
@@ -114,6 +115,7 @@ JSON_NAME = "sweep.json"
 NAME_LIMIT = 120
 """Longest variant folder name; longer names are cut and end in a hash of the full name."""
 TABLE_METRICS = (
+    ("passed", "marks met"),
     ("tip_error_final_mm", "tip final (mm)"),
     ("tip_error_rms_mm", "tip RMS (mm)"),
     ("shape_error_max_mm", "shape max (mm)"),
@@ -241,9 +243,9 @@ def _add_point_mass(m: Any, body: int, site: int, mass: float) -> None:
     m.body_iquat[body] = quat_from_matrix(vectors)
 
 
-def _noisy(controller: Any, sigma: float, seed: int, design: Any) -> Any:
+def _noisy(controller: Any, sigma: float, seed: int) -> Any:
     """Wrap a measuring controller so that it sees its measurements with Gaussian noise."""
-    from softsim.control import Controller, Measurement
+    from softsim.control import Controller
 
     class NoisySensor(Controller):
         """The wrapped controller, fed measurements with seeded zero-mean Gaussian noise."""
@@ -254,58 +256,73 @@ def _noisy(controller: Any, sigma: float, seed: int, design: Any) -> Any:
             super().__init__(controller.gains, controller.rate)
             self.name = controller.name
             self.inner = controller
-            self.sigma_bend = sigma / np.asarray(design.lengths, float)[:, None]
 
         def prepare(self, scene: Any, plan: Any) -> None:
             self.rng = np.random.default_rng(seed)
+            self.sigma_bend = sigma / np.asarray(scene.design.lengths, float)[:, None]
             self.inner.prepare(scene, plan)
 
         def command(self, t: float, measurement: Any = None) -> Any:
             if measurement is not None:
                 rng = self.rng
-                measurement = Measurement(
-                    tip=measurement.tip + rng.normal(0.0, sigma, 3),
-                    bending=measurement.bending
+                changes: dict[str, Any] = {
+                    "tip": measurement.tip + rng.normal(0.0, sigma, 3),
+                    "bending": measurement.bending
                     + rng.normal(0.0, 1.0, measurement.bending.shape) * self.sigma_bend,
-                    insertion=measurement.insertion + float(rng.normal(0.0, sigma)),
-                )
+                    "insertion": measurement.insertion + float(rng.normal(0.0, sigma)),
+                }
+                entry = getattr(measurement, "entry", None)
+                if entry is not None:
+                    changes["entry"] = entry + rng.normal(0.0, sigma, np.shape(entry))
+                measurement = dataclasses.replace(measurement, **changes)
             return self.inner.command(t, measurement)
 
     return NoisySensor()
 
 
+@contextlib.contextmanager
+def _perturbed_pipeline(pert: Perturbation) -> Iterator[None]:
+    """Within the block, :func:`softsim.sim.run.run_scenario` builds perturbed scenes and
+    noisy-sensor controllers.
+
+    ``run_scenario`` looks ``build_scene`` and ``make`` up in its module; they are wrapped for the
+    duration of the block and restored after it, so the perturbed run is exactly the nominal
+    pipeline (plan, pre-roll, gains, expectations) with the physics changed underneath.
+    """
+    from softsim.sim import run as simrun
+
+    build, make = simrun.build_scene, simrun.make
+
+    def perturbed_scene(scenario: Any) -> Any:
+        scene = build(scenario)
+        perturb_model(scene, pert)
+        return scene
+
+    def noisy_controller(*args: Any, **kwargs: Any) -> Any:
+        ctrl = make(*args, **kwargs)
+        if pert.sensor_noise > 0.0 and ctrl.needs_measurement:
+            ctrl = _noisy(ctrl, pert.sensor_noise, pert.seed)
+        return ctrl
+
+    simrun.build_scene, simrun.make = perturbed_scene, noisy_controller  # type: ignore[assignment]
+    try:
+        yield
+    finally:
+        simrun.build_scene, simrun.make = build, make  # type: ignore[assignment]
+
+
 def run_perturbed(scenario: Any, pert: Perturbation) -> tuple[Any, dict[str, Any]]:
     """Plan, build, perturb, run and score a scenario: ``(trajectory, report)``.
 
-    The nominal case is :func:`softsim.sim.run.run_scenario` itself; otherwise the same steps
-    with :func:`perturb_model` between building the scene and running it.
+    :func:`softsim.sim.run.run_scenario` itself, with :func:`perturb_model` applied to the scene
+    it builds and the sensor noise to the controller it makes (see :func:`_perturbed_pipeline`).
     """
-    from softsim import metrics
     from softsim.sim import run as simrun
 
     if pert.is_nominal:
         return simrun.run_scenario(scenario, progress=False)
-    from softsim.control import Gains, make
-    from softsim.plan import from_scenario
-
-    plan = from_scenario(scenario)
-    scene = simrun.build_scene(scenario)
-    perturb_model(scene, pert)
-    c = scenario.control
-    gains = Gains(tip_gain=c["tip_gain"], shape_gain=c["shape_gain"], pretension=c["pretension"])
-    ctrl = make(scenario.controller, gains, c["rate"])
-    if pert.sensor_noise > 0.0 and ctrl.needs_measurement:
-        ctrl = _noisy(ctrl, pert.sensor_noise, pert.seed, scenario.arm)
-    traj = simrun.run(
-        scene,
-        plan,
-        ctrl,
-        duration=scenario.run["duration"],
-        record_rate=scenario.run["record_rate"],
-        progress=False,
-        scenario=scenario,
-    )
-    return traj, metrics.report(traj)
+    with _perturbed_pipeline(pert):
+        return simrun.run_scenario(scenario, progress=False)
 
 
 # ----------------------------------------------------------------------------------------------

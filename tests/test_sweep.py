@@ -278,6 +278,21 @@ def test_tip_payload_is_a_point_mass_at_the_tip() -> None:
     assert ArmDesign(vertebrae_per_segment=3) == scenario.arm
 
 
+def test_sensor_noise_reaches_the_closed_loop_only_and_is_seeded(tiny: Path) -> None:
+    from softsim.scenario import load
+
+    closed = load(tiny).replace(control={"controller": "closed_loop"})
+    nominal = sw.run_perturbed(closed, sw.Perturbation())[1]
+    noisy = sw.run_perturbed(closed, sw.Perturbation(sensor_noise=1e-3, seed=3))[1]
+    again = sw.run_perturbed(closed, sw.Perturbation(sensor_noise=1e-3, seed=3))[1]
+    assert noisy["tip_error_rms_mm"] == again["tip_error_rms_mm"]
+    assert noisy["tip_error_rms_mm"] != nominal["tip_error_rms_mm"]
+    opened = load(tiny).replace(control={"controller": "open_loop"})
+    plain = sw.run_perturbed(opened, sw.Perturbation())[1]
+    deaf = sw.run_perturbed(opened, sw.Perturbation(sensor_noise=1e-3))[1]
+    assert deaf["tip_error_rms_mm"] == plain["tip_error_rms_mm"]
+
+
 def test_sweep_through_ray(tiny: Path, tmp_path: Path) -> None:
     ray = pytest.importorskip("ray")
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
