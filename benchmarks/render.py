@@ -35,7 +35,6 @@ from softsim.render import (  # noqa: E402
     FrameRenderer,
     RenderOptions,
     Replay,
-    load_replay,
     render_frame,
     render_video,
 )
@@ -64,41 +63,25 @@ def gl_renderer() -> str:
         return f"unknown ({type(exc).__name__})"
 
 
-def synthetic_replay() -> Replay:
-    """The default scene with the arm sliding in and bending (when no trajectory is given)."""
-    from softsim.design import ArmDesign
-    from softsim.mjcf import scene_spec
-    from softsim.mjcf.arm import joint_qpos_for_config
+def pipe_crossing_replay(trajectory: str | None) -> Replay:
+    """The pipe crossing: a saved trajectory of it, or a fresh run (a few seconds of physics)."""
+    from softsim import scenario
+    from softsim.sim.run import build_scene, run_scenario
 
-    design = ArmDesign()
-    model = scene_spec(design).compile()
-    n = 121
-    t = np.linspace(0.0, 4.0, n)
-    qpos = np.tile(model.qpos0, (n, 1))
-    slide = model.joint("insertion")
-    for k, tk in enumerate(t):
-        config = np.array([[0.3 * tk / 4, 0.0], [0.6 * tk / 4, 1.0], [0.9 * tk / 4, 2.0]])
-        for name, angle in joint_qpos_for_config(model, design, config).items():
-            qpos[k, model.joint(name).qposadr[0]] = angle
-        qpos[k, slide.qposadr[0]] = 0.3 * tk / 4
-    zeros = np.zeros((n, 3))
-    traj = Trajectory(
-        time=t,
-        tip_position=zeros,
-        tip_reference=zeros,
-        qpos=qpos,
-        backbone=np.zeros((n, 2, 3)),
-        backbone_planned=np.zeros((n, 2, 3)),
-        backbone_arclength=np.zeros(2),
-        path_points=np.c_[zeros[:, :2], t / 10],
-        meta={"scenario_name": "synthetic"},
-    )
+    sc = scenario.load(SCENARIO)
+    model = build_scene(sc).model
+    traj = Trajectory.load(trajectory) if trajectory else run_scenario(sc, progress=False)[0]
     return Replay(traj, model)
 
 
-def fps(replay: Replay, options: RenderOptions, frames: int) -> float:
-    """Frames per second of render_frame over ``frames`` instants spread over the run."""
+def fps(
+    replay: Replay, options: RenderOptions, frames: int, repeats: int = 3
+) -> tuple[float, float]:
+    """Best frames/s of ``repeats`` passes of render_frame over ``frames`` instants spread over
+    the run (the best pass is the least disturbed by other processes), and the CPU time per
+    frame (ms; this process with Mesa's rasteriser threads) of that pass."""
     times = np.linspace(replay.start, replay.end, frames)
+    best, cpu = 0.0, float("nan")
     with FrameRenderer(
         replay.model,
         options.width,
@@ -107,19 +90,25 @@ def fps(replay: Replay, options: RenderOptions, frames: int) -> float:
         shadows=options.shadows,
     ) as r:
         render_frame(r, replay, float(times[0]), options)  # warm-up (shaders, textures)
-        start = time.perf_counter()
-        for t in times:
-            render_frame(r, replay, float(t), options)
-        return frames / (time.perf_counter() - start)
+        for _ in range(repeats):
+            start, c0 = time.perf_counter(), time.process_time()
+            for t in times:
+                render_frame(r, replay, float(t), options)
+            rate = frames / (time.perf_counter() - start)
+            if rate > best:
+                best, cpu = rate, 1e3 * (time.process_time() - c0) / frames
+    return best, cpu
 
 
-def encode_fps(replay: Replay, options: RenderOptions, frames: int) -> float:
-    """Frames per second of a whole render_video (render + H.264 encode) of ``frames`` frames."""
+def encode_fps(replay: Replay, options: RenderOptions, frames: int, repeats: int = 2) -> float:
+    """Best frames/s of a whole render_video (render + H.264 encode) of about ``frames`` frames."""
     duration = replay.end - replay.start
     opts = RenderOptions(**{**options.__dict__, "fps": frames / max(duration, 1e-9) * 0.999})
+    best = 0.0
     with tempfile.TemporaryDirectory() as tmp:
-        result = render_video(replay, Path(tmp) / "bench.mp4", opts)
-    return result.frames_per_second
+        for _ in range(repeats):
+            best = max(best, render_video(replay, Path(tmp) / "bench.mp4", opts).frames_per_second)
+    return best
 
 
 def end_to_end(folder: Path) -> tuple[str, float | None, str]:
@@ -127,50 +116,61 @@ def end_to_end(folder: Path) -> tuple[str, float | None, str]:
     if not SCENARIO.exists():
         return "not run", None, f"{SCENARIO.relative_to(ROOT)} does not exist yet"
     softsim = ROOT / ".venv" / "bin" / "softsim"
-    cmd = [str(softsim), "run", str(SCENARIO), "--out", str(folder), "--render"]
+    cmd = [str(softsim), "run", str(SCENARIO), "--out", str(folder / "results"), "--render"]
+    cmd += ["--render-dir", str(folder / "renders")]
     start = time.perf_counter()
     proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
     wall = time.perf_counter() - start
-    tail = (proc.stdout + proc.stderr).strip().splitlines()[-3:]
+    lines = (proc.stdout + proc.stderr).strip().splitlines()
+    wrote = [ln.strip() for ln in lines if ".mp4" in ln] or lines[-1:]
     if proc.returncode not in (0, 1):
-        return "failed", wall, " / ".join(tail)
-    return "completed" if proc.returncode == 0 else "ran (scenario failed)", wall, " / ".join(tail)
+        return "failed", wall, " / ".join(lines[-3:])
+    return "completed" if proc.returncode == 0 else "ran (scenario failed)", wall, wrote[0]
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--frames", type=int, default=60)
-    parser.add_argument("--trajectory", help="trajectory.npz to render (default: synthetic)")
+    parser.add_argument(
+        "--trajectory", help="pipe-crossing trajectory.npz to render (default: run it now)"
+    )
     parser.add_argument("--skip-end-to-end", action="store_true")
     parser.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "render.md"))
     args = parser.parse_args()
 
-    replay = load_replay(args.trajectory) if args.trajectory else synthetic_replay()
+    replay = pipe_crossing_replay(args.trajectory)
     with FrameRenderer(replay.model, 64, 64):
         renderer_name = gl_renderer()
+    software = any(k in renderer_name.lower() for k in ("llvmpipe", "softpipe", "swrast"))
+    gpu = "no GPU (Mesa renders on the CPU)" if software else f"GPU: {renderer_name}"
+    load = ", ".join(f"{v:.1f}" for v in os.getloadavg())
     lines = [
         "# Rendering benchmark",
         "",
-        f"- CPU: {cpu_name()}; no GPU; MUJOCO_GL={os.environ['MUJOCO_GL']} "
+        f"- CPU: {cpu_name()}; {gpu}; MUJOCO_GL={os.environ['MUJOCO_GL']} "
         f"(OpenGL renderer: {renderer_name})",
         f"- MuJoCo {mujoco.__version__}, Python {platform.python_version()}; scene: "
         f"{replay.name} ({replay.model.ngeom} geoms, {replay.model.ntendon} tendons); "
-        f"{args.frames} frames per row",
+        f"{args.frames} frames per row, best of 3 passes; load average at the start: {load}",
+        "- frames/s: pose, kinematics, scene, overlays, rasterisation and read-back (no "
+        "encoding); CPU ms/frame: this process and Mesa's threads; the last column writes the "
+        "mp4 as `softsim render` does (ffmpeg in its own process)",
         "",
-        "| size | layout | overlays | shadows | multisampling | frames/s | with H.264 encoding |",
-        "|---|---|---|---|---|---:|---:|",
+        "| size | layout | overlays | shadows | multisampling | frames/s | CPU ms/frame "
+        "| frames/s with H.264 encoding |",
+        "|---|---|---|---|---|---:|---:|---:|",
     ]
     print("\n".join(lines), flush=True)
     cases = []
     for w, h in ((640, 480), (1280, 720)):
-        for layout in ("single", "side-by-side"):
-            for overlays in (True, False):
-                for quality, shadows in (("fast", False), ("fast", True), ("good", True)):
-                    if layout == "side-by-side" and (not overlays or shadows):
-                        continue
-                    if quality == "good" and (not overlays):
-                        continue
-                    cases.append((w, h, layout, overlays, quality, shadows))
+        cases += [
+            (w, h, "single", True, "fast", False),
+            (w, h, "single", False, "fast", False),
+            (w, h, "single", True, "fast", True),
+            (w, h, "single", False, "fast", True),
+            (w, h, "single", True, "good", True),
+            (w, h, "side-by-side", True, "fast", False),
+        ]
     for w, h, layout, overlays, quality, shadows in cases:
         opts = RenderOptions(
             width=w,
@@ -180,30 +180,27 @@ def main() -> int:
             shadows=shadows,
             overlays=RenderOptions().overlays if overlays else (),
         )
-        rate = fps(replay, opts, args.frames)
-        enc = (
-            f"{encode_fps(replay, opts, args.frames):.1f}"
-            if quality == "fast" and not shadows
-            else ""
-        )
+        rate, cpu = fps(replay, opts, args.frames)
+        fast_plain = quality == "fast" and not shadows
+        enc = f"{encode_fps(replay, opts, args.frames):.1f}" if fast_plain else ""
         samples = "4x" if quality == "good" else "off"
         row = (
             f"| {w}x{h} | {layout} | {'on' if overlays else 'off'} | "
-            f"{'on' if shadows else 'off'} | {samples} | {rate:.1f} | {enc} |"
+            f"{'on' if shadows else 'off'} | {samples} | {rate:.1f} | {cpu:.1f} | {enc} |"
         )
         lines.append(row)
         print(row, flush=True)
     if not args.skip_end_to_end:
         with tempfile.TemporaryDirectory() as tmp:
             status, wall, tail = end_to_end(Path(tmp))
-        lines += ["", "## End to end", ""]
+        lines += ["", "## End to end (target: at most 180 s)", ""]
         cmd = "softsim run scenarios/pipe_crossing.toml --render"
         if wall is None:
             lines.append(f"`{cmd}`: {status} ({tail})")
         else:
             lines.append(
-                f"`{cmd}`: {status} in {wall:.1f} s wall time (physics, plots, "
-                f"1280x720 video and stills). Last output: {tail}"
+                f"`{cmd}`: {status} in {wall:.1f} s wall time (plan, physics, report, "
+                f"1280x720 side-by-side video, stills, plots); it printed: `{tail}`"
             )
         print("\n".join(lines[-3:]))
     out = Path(args.out)
