@@ -25,7 +25,8 @@ COLUMNS = (
     ("nesf_penetration_max_mm", "penetration (mm)", "{:.3f}"),
     ("hole_rim_contacts", "rim contacts", "{}"),
     ("tendon_tension_max_N", "T max (N)", "{:.0f}"),
-    ("realtime_factor", "real time (x)", "{:.1f}"),
+    ("realtime_factor", "real time, wall (x)", "{:.1f}"),
+    ("realtime_factor_cpu", "real time, CPU (x)", "{:.1f}"),
 )
 
 

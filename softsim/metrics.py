@@ -21,6 +21,9 @@ Definitions (SPEC 7 where it has one):
   normal force, the arm bodies and environment geoms involved, the records on the hole rim.
 - tendons: peak tension (overall and per tendon), slack events (a tendon dropping from taut,
   > ``TAUT_N``, to slack, < ``SLACK_N``), samples at the tension limit.
+- speed: ``realtime_factor`` = simulated time (the pre-roll included) / wall-clock time of the
+  stepping loop (physics, control, recording; not the planning or the scene build);
+  ``realtime_factor_cpu`` the same over the process's CPU time, which a busy machine inflates less.
 """
 
 from __future__ import annotations
@@ -236,6 +239,8 @@ def report(traj: Trajectory) -> dict[str, Any]:
     ten = tendon_stats(traj)
     sim_time = float(meta.get("sim_time_s", traj.time[-1] if traj.n_samples else 0.0))
     wall = meta.get("wall_time_s")
+    cpu = meta.get("cpu_time_s")
+    simulated = sim_time + float(meta.get("preroll_s") or 0.0)  # the pre-roll was simulated too
     return {
         "scenario": meta.get("scenario_name"),
         "status": traj.status,
@@ -265,6 +270,8 @@ def report(traj: Trajectory) -> dict[str, Any]:
         "tendon_saturated_samples": ten["saturated_samples"],
         "sim_time_s": round(sim_time, 6),
         "wall_time_s": None if wall is None else round(float(wall), 4),
-        "realtime_factor": (None if not wall or wall <= 0 else round(sim_time / float(wall), 3)),
+        "cpu_time_s": None if cpu is None else round(float(cpu), 4),
+        "realtime_factor": (None if not wall or wall <= 0 else round(simulated / float(wall), 3)),
+        "realtime_factor_cpu": (None if not cpu or cpu <= 0 else round(simulated / float(cpu), 3)),
         "plan_time_s": None if meta.get("plan_time_s") is None else round(meta["plan_time_s"], 5),
     }

@@ -159,7 +159,8 @@ TABLE = (
     ("tendon_tension_max_N", "tendon tension, max (N)", ".1f"),
     ("tendon_slack_events", "tendon slack events", "d"),
     ("sim_time_s", "simulated time (s)", ".2f"),
-    ("realtime_factor", "real-time factor (x)", ".1f"),
+    ("realtime_factor", "real-time factor, wall clock (x)", ".1f"),
+    ("realtime_factor_cpu", "real-time factor, CPU time (x)", ".1f"),
     ("plan_time_s", "plan time (s)", ".4f"),
 )
 

@@ -589,6 +589,7 @@ def run(
         return None
 
     wall0 = _time.perf_counter()
+    cpu0 = _time.process_time()
     cause = None
     n_pre = math.ceil(preroll / tick - 1e-9) if preroll > 0.0 else 0
     for _ in range(n_pre):
@@ -617,6 +618,7 @@ def run(
             break
         bar.update(float(data.time))
     wall = _time.perf_counter() - wall0
+    cpu = _time.process_time() - cpu0
     bar.close(float(data.time))
     if status != "completed":
         if not rec["time"] or rec["time"][-1] < float(data.time):
@@ -642,6 +644,7 @@ def run(
         "stop_time": stop_time,
         "stop_reason": stop_reason,
         "wall_time_s": wall,
+        "cpu_time_s": cpu,
         "sim_time_s": float(data.time),
         "preroll_s": n_pre * tick,
         "plan_time_s": plan.plan_time_s,
