@@ -493,3 +493,12 @@ def test_a_short_pipe_crossing_run_renders_with_its_stills_and_plots(tmp_path: P
     assert {"tip_error", "shape_error", "tendon_tension"} <= set(out.plots)
     with FrameRenderer(model, 64, 64) as r:
         assert {"overview", "side", "axial", "tip", "track"} <= set(r.camera_names)
+    # the command line rebuilds the scene from the scenario and writes the same last still
+    saved = traj.save(tmp_path / "trajectory.npz")
+    png = tmp_path / "again.png"
+    cmd = ["render", str(saved), "--scenario", "pipe_crossing", "-o", str(png), "--stills", "last"]
+    assert main([*cmd, "--width", "192", "--height", "96", "--layout", "side-by-side"]) == 0
+    import imageio.v3 as iio
+
+    again, before = iio.imread(png).astype(int), iio.imread(out.stills[-1]).astype(int)
+    assert np.abs(again - before).max(axis=-1).mean() < 0.01

@@ -63,8 +63,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "closest (closest approach to the hole rim) or times in s",
     )
     p.add_argument("--no-video", action="store_true", help="write only the stills")
-    p.add_argument(
-        "--model", help="MJCF file of the scene (default: rebuilt from the trajectory's scenario)"
+    scene = p.add_mutually_exclusive_group()
+    scene.add_argument(
+        "--model",
+        help="MJCF file of the scene (default: rebuilt from the scenario stored in the "
+        "trajectory's metadata)",
+    )
+    scene.add_argument(
+        "--scenario",
+        help="rebuild the scene from this scenario (name or TOML file) instead of the "
+        "trajectory's metadata",
     )
     p.set_defaults(func=run)
 
@@ -90,6 +98,11 @@ def run(args: argparse.Namespace) -> int:
             model = mujoco.MjModel.from_xml_path(args.model)
         except ValueError as exc:
             raise InputError(f"--model {args.model}: cannot load ({exc})") from None
+    elif args.scenario:
+        from softsim import scenario as scenario_module
+        from softsim.sim.run import build_scene
+
+        model = build_scene(scenario_module.load(args.scenario)).model
     else:
         model = rebuild_model(traj)
     replay = Replay(traj, model)
