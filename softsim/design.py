@@ -20,6 +20,12 @@ class DesignError(InputError):
     """A design parameter is out of range; the message names the field, value and expectation."""
 
 
+BEND_STOP = 1.1
+"""Mechanical bend stop of the vertebra chain as a multiple of theta_max."""
+GAP_MARGIN = 1.1
+"""Automatic flexure gap over the least that keeps a tendon's free span open at the stop."""
+
+
 def _frozen(a: np.ndarray) -> np.ndarray:
     """Mark an array read-only: cached design properties are shared by every caller."""
     a.setflags(write=False)
@@ -144,8 +150,15 @@ class ArmDesign:
         vertebrae_per_segment: discs per segment in the physics model (the segment's base disc
             belongs to the segment before). Default 10: the physics benchmark's choice.
         links_per_vertebra: rigid backbone links between neighbouring discs (default 1).
-        theta_max: largest bending angle of a segment (rad). 120 deg (SPEC 1, a choice).
-        backbone: the elastic rod (see :class:`Backbone`).
+        flexure_gap: axial distance from each flexure (joint) plane to the point where a tendon
+            leaves its hole on either side (m). The paper's printed body is a row of serrated
+            vertebrae whose tendon holes run almost up to the narrow slots where it flexes; a
+            tendon is free only across the slot, so it keeps its moment arm (kappa = T r / EI)
+            where a tendon strung from disc centre to disc centre would bend the arm ~10% more at
+            90 deg. The slots close at :attr:`joint_bend_limit` (1.1 theta_max / (N m) per
+            bending hinge, a mechanical stop in the model). ``None`` picks the gap at which a
+            tendon's free span stays open up to that stop in any bending plane, with a 10% margin:
+            1.1 r tan(sqrt(2) joint_bend_limit / 2) (1.8 mm for the default arm).
         disc_thickness: axial thickness of a vertebra disc (m), 3 mm.
         disc_density: density of the printed discs (kg/m^3), PLA 1240.
         max_tension: largest tendon tension an actuator may apply (N). 200 N: half the 400 N the
@@ -159,6 +172,7 @@ class ArmDesign:
     tendon_angles: tuple[tuple[float, ...], ...] | None = None
     vertebrae_per_segment: int = 10
     links_per_vertebra: int = 1
+    flexure_gap: float | None = None
     theta_max: float = math.radians(120.0)
     backbone: Backbone = field(default_factory=Backbone)
     disc_thickness: float = 0.003
@@ -194,6 +208,7 @@ class ArmDesign:
             raise DesignError(
                 f"backbone: expected a softsim.design.Backbone, got {self.backbone!r}"
             )
+        self._resolve_flexure_gap()
         _positive("disc_thickness", self.disc_thickness)
         _positive("disc_density", self.disc_density)
         _positive("max_tension", self.max_tension)
@@ -203,6 +218,42 @@ class ArmDesign:
         else:
             angles = self._check_angles(self.tendon_angles, n, k)
         object.__setattr__(self, "tendon_angles", angles)
+
+    def _resolve_flexure_gap(self) -> None:
+        joints = self.vertebrae_per_segment * self.links_per_vertebra
+        # A diagonal bend turns both hinges of a joint to the stop: sqrt(2) times the limit.
+        least = self.pitch_radius * math.tan(
+            math.sqrt(2.0) * BEND_STOP * self.theta_max / (2 * joints)
+        )
+        most = 0.5 * min(self.segment_lengths) / joints
+        if self.flexure_gap is None:
+            gap = GAP_MARGIN * least
+            if gap > most:
+                raise DesignError(
+                    f"flexure_gap: the automatic gap {gap:.6g} m (for theta_max "
+                    f"{math.degrees(self.theta_max):.6g} deg over {joints} joints per segment) "
+                    f"exceeds half the joint spacing ({most:.6g} m); use fewer vertebrae or a "
+                    "smaller theta_max"
+                )
+        else:
+            gap = _positive("flexure_gap", self.flexure_gap)
+            if not least < gap <= most:
+                raise DesignError(
+                    f"flexure_gap: expected a value in ({least:.6g}, {most:.6g}] m (wide enough "
+                    "that a tendon's free span stays open up to the joint bend stop, at most half "
+                    f"the joint spacing), got {self.flexure_gap!r}"
+                )
+        object.__setattr__(self, "flexure_gap", gap)
+
+    @property
+    def joint_bend_limit(self) -> float:
+        """Stop of each bending hinge of the physics chain (rad): 1.1 theta_max / (N m).
+
+        Where the serrated vertebrae's slots close; a segment can bend 10% past theta_max in a
+        hinge's own plane before the stop, so commands near theta_max never hit it.
+        """
+        joints = self.vertebrae_per_segment * self.links_per_vertebra
+        return BEND_STOP * self.theta_max / joints
 
     @staticmethod
     def _check_angles(value: object, n: int, k: int) -> tuple[tuple[float, ...], ...]:

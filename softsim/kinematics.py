@@ -256,38 +256,28 @@ def config_from_motor_dl(m: np.ndarray, design: ArmDesign) -> np.ndarray:
     return config_from_tendon_dl(tendon_dl_from_motor(m, design), design)
 
 
-def _discrete_factors(theta: np.ndarray, design: ArmDesign) -> tuple[np.ndarray, np.ndarray]:
-    """sinc(x) and cos(y)/sinc(y) for x = theta/(2N), y = x/m of the disc chain."""
-    x = 0.5 * theta / design.vertebrae_per_segment
-    y = x / design.links_per_vertebra
-    return sinc(x), np.cos(y) / sinc(y)
-
-
 def chord_tendon_dl(config: np.ndarray, design: ArmDesign) -> np.ndarray:
-    """Tendon length changes of the physics model's disc chain (per-vertebra chord map).
+    """Tendon length changes of the physics model's vertebra chain, ``(..., n, k)`` in metres.
 
-    The physics model (``softsim.mjcf``) splits each segment into N discs
+    The physics model (``softsim.mjcf``) splits each segment into N vertebrae
     (``vertebrae_per_segment``) with m rigid links between neighbours (``links_per_vertebra``),
-    joined by joints midway along the backbone, and routes each tendon straight from disc to
-    disc. With every joint of segment k turned by theta_k/(N m) in plane phi_k, the discs lie on
-    a circle and the tendon length in that segment is ``sinc(x) (L_k cos(y)/sinc(y) - c theta_k)``
-    with x = theta_k/(2N), y = x/m and c = r cos(beta - phi_k). For m -> infinity this is SPEC
-    3.3's polyline formula; for N -> infinity it is the continuous map of :func:`tendon_dl`.
-    Shape ``(..., n, k)``.
+    joined by joints spaced h/m midway between body centres. In every body a tendon runs straight
+    through a hole that ends ``flexure_gap`` (a) short of the joint planes, so it is free only
+    across each flexure, from a point a before the joint to a point a after it. With every joint
+    of segment k turned by delta_k = theta_k/(N m) in plane phi_k, that free span is
+    ``2 a cos(delta_k/2) - 2 c sin(delta_k/2)`` long (c = r cos(beta - phi_k), the hole's offset
+    towards the bend), so the change per segment is ``N m (2 a (cos(delta_k/2) - 1) - 2 c
+    sin(delta_k/2))``. For N -> infinity it is the continuous map of :func:`tendon_dl`.
     """
     q = np.asarray(config, float)
     theta, phi = q[..., 0], q[..., 1]
-    lengths = design.lengths
-    sx, fy = _discrete_factors(theta, design)
-    beta = design.angles
-    n = design.n_segments
-    c = design.pitch_radius * np.cos(beta[:, None, :] - phi[..., None, :, None])
-    per_seg = (
-        sx[..., None, :, None]
-        * ((lengths * fy)[..., None, :, None] - c * theta[..., None, :, None])
-        - lengths[:, None]
-    )
-    mask = np.tril(np.ones((n, n)))[:, :, None]
+    joints = design.vertebrae_per_segment * design.links_per_vertebra
+    half = 0.5 * theta / joints
+    gap = float(design.flexure_gap)
+    c = design.pitch_radius * np.cos(design.angles[:, None, :] - phi[..., None, :, None])
+    shrink = -4.0 * gap * np.sin(0.5 * half) ** 2
+    per_seg = joints * (shrink[..., None, :, None] - 2.0 * c * np.sin(half)[..., None, :, None])
+    mask = np.tril(np.ones((design.n_segments, design.n_segments)))[:, :, None]
     return np.sum(per_seg * mask, axis=-2)
 
 

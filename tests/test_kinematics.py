@@ -188,49 +188,52 @@ def test_canonical_and_bending_inverse() -> None:
     np.testing.assert_allclose(keep, [[0.0, 1.5]])
 
 
-def _chain_geometry(theta: float, phi: float, design: ArmDesign) -> tuple[np.ndarray, np.ndarray]:
-    """Disc frames of one segment built joint by joint: a rigid link h/m between equal turns."""
+def _chain_bodies(theta: float, phi: float, design: ArmDesign) -> np.ndarray:
+    """Body frames of one segment built joint by joint: a rigid link h/m between equal turns."""
     n_joint = design.vertebrae_per_segment * design.links_per_vertebra
     step = design.segment_lengths[0] / n_joint
-    delta = theta / n_joint
     half = np.eye(4)
     half[2, 3] = 0.5 * step
     turn = np.eye(4)
-    turn[:3, :3] = kin.arc_rotation(delta, phi)
+    turn[:3, :3] = kin.arc_rotation(theta / n_joint, phi)
     frame = np.eye(4)
     bodies = [frame]
     for _ in range(n_joint):
         frame = frame @ half @ turn @ half
         bodies.append(frame)
-    return np.array(bodies), np.array(bodies[:: design.links_per_vertebra])
+    return np.array(bodies)
 
 
 @pytest.mark.parametrize(("n_disc", "links"), [(5, 1), (10, 1), (4, 3)])
 def test_chord_map_matches_a_disc_chain_built_joint_by_joint(n_disc: int, links: int) -> None:
-    """Chord tendon lengths and disc frames against the chain assembled link by link."""
+    """Tendon lengths and disc frames against the chain assembled link by link.
+
+    In each body the tendon's hole ends flexure_gap short of the joint planes; across a joint it
+    runs straight from one hole end to the next.
+    """
     design = ArmDesign(
         segment_lengths=(0.25,), vertebrae_per_segment=n_disc, links_per_vertebra=links
     )
     theta, phi = 1.4, 0.6
-    _, discs = _chain_geometry(theta, phi, design)
+    bodies = _chain_bodies(theta, phi, design)
     frames = kin.vertebra_frames(np.array([[theta, phi]]), design)
-    np.testing.assert_allclose(frames, discs, atol=1e-13)
-    beta = design.angles[0]
-    holes = np.stack(
-        [
-            discs[:, :3, :3] @ (design.pitch_radius * np.array([math.cos(b), math.sin(b), 0.0]))
-            + discs[:, :3, 3]
-            for b in beta
-        ]
-    )
-    lengths = np.linalg.norm(np.diff(holes, axis=1), axis=-1).sum(axis=1)
+    np.testing.assert_allclose(frames, bodies[::links], atol=1e-13)
+    gap = design.flexure_gap
+    half = 0.5 * design.segment_lengths[0] / (n_disc * links)
     dl = kin.chord_tendon_dl(np.array([[theta, phi]]), design)[0]
-    np.testing.assert_allclose(dl, lengths - 0.25, atol=1e-13)
+    for j, b in enumerate(design.angles[0]):
+        hole = design.pitch_radius * np.array([math.cos(b), math.sin(b), 0.0, 0.0])
+        before = bodies[:-1] @ (hole + np.array([0, 0, half - gap, 1]))
+        after = bodies[1:] @ (hole + np.array([0, 0, -half + gap, 1]))
+        free = np.linalg.norm(after[:, :3] - before[:, :3], axis=1)
+        # Inside the rigid bodies the tendon's length does not change with the bend.
+        assert dl[j] == pytest.approx(np.sum(free - 2 * gap), abs=1e-13)
 
 
 def test_chord_map_tends_to_the_continuous_map() -> None:
     coarse = ArmDesign(vertebrae_per_segment=5)
     fine = ArmDesign(vertebrae_per_segment=2000, links_per_vertebra=3)
+    assert fine.flexure_gap < coarse.flexure_gap
     cc = kin.tendon_dl(Q_SPEC, coarse)
     err_coarse = np.abs(kin.chord_tendon_dl(Q_SPEC, coarse) - cc).max()
     err_fine = np.abs(kin.chord_tendon_dl(Q_SPEC, fine) - cc).max()

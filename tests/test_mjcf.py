@@ -51,10 +51,11 @@ def test_arm_has_the_named_parts() -> None:
     assert model.camera("tip").id >= 0
     # 3 hinges per joint, N m joints per segment, plus the slide.
     assert model.nv == 3 * n * big_n * design.links_per_vertebra + 1
-    # Tendon (i, j) runs through the base disc and every disc up to segment i's last.
+    # Tendon (i, j): base centre, then both hole ends of every body up to segment i's last disc
+    # (one end there), and that disc's centre, where it is anchored.
     for i in range(1, n + 1):
         tid = model.tendon(f"tendon_s{i}_0").id
-        assert model.tendon_num[tid] == i * big_n + 1
+        assert model.tendon_num[tid] == 2 * i * big_n * design.links_per_vertebra + 2
     # Visual discs do not collide; sleeves do (against the environment's masks only).
     disc_geom = model.geom("disc_s1_1_visual")
     assert disc_geom.contype == 0 and disc_geom.conaffinity == 0 and disc_geom.group == 2

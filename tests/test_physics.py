@@ -96,11 +96,12 @@ def _circle_fit(points: np.ndarray) -> tuple[np.ndarray, float]:
     return centre, float(np.sqrt(sol[2] + centre @ centre))
 
 
-@pytest.mark.parametrize("beta_index", [0, 1])
-def test_one_tendon_gives_constant_curvature_tr_over_ei(beta_index: int) -> None:
+@pytest.mark.parametrize(("beta_index", "bend_deg"), [(0, 10.0), (1, 10.0), (0, 90.0), (1, 120.0)])
+def test_one_tendon_gives_constant_curvature_tr_over_ei(beta_index: int, bend_deg: float) -> None:
+    """Up to theta_max: the tension that CC theory says bends the segment by bend_deg."""
     design = ONE_SEGMENT
     ei, r, length = design.bending_stiffness, design.pitch_radius, design.total_length
-    theta_target = math.radians(10.0)
+    theta_target = math.radians(bend_deg)
     tension = theta_target / length * ei / r
     ten = np.zeros((1, design.tendons_per_segment))
     ten[0, beta_index] = tension
@@ -120,10 +121,11 @@ def test_one_tendon_gives_constant_curvature_tr_over_ei(beta_index: int) -> None
 
 
 def test_large_tendon_bend_matches_hand_derived_chain_statics() -> None:
-    """Each midpoint joint sees M = T (r cos(d/2) + (D/2) sin(d/2)) from the chord between discs.
+    """Each joint sees M = T (r cos(d/2) + a sin(d/2)) from the tendon's free span across it.
 
-    Statics of a link chain (derived by hand, not read from the model): with D the link length
-    and k = EI / D, every joint angle d solves k d = T (r cos(d/2) + D/2 sin(d/2)).
+    Statics of a link chain (derived by hand, not read from the model): the tendon leaves its
+    holes a = flexure_gap before and after the joint, so with D the link length and k = EI / D
+    every joint angle d solves k d = T (r cos(d/2) + a sin(d/2)).
     """
     design = ONE_SEGMENT
     ei, r = design.bending_stiffness, design.pitch_radius
@@ -136,7 +138,7 @@ def test_large_tendon_bend_matches_hand_derived_chain_statics() -> None:
 
     def balance(d: float) -> float:
         return ei / delta_len * d - tension * (
-            r * math.cos(d / 2) + delta_len / 2 * math.sin(d / 2)
+            r * math.cos(d / 2) + design.flexure_gap * math.sin(d / 2)
         )
 
     d = brentq(balance, 1e-6, 1.0)

@@ -11,6 +11,8 @@ midway between body centres, at u = U_{i-1} + (j - 1/2) Delta_i (j = 1..N m), so
 links of the chain are half-links. Every joint is two bending hinges about the child body's local x
 and y axes and (``torsion=True``) one twist hinge about its z axis, applied in that order
 (intrinsic x-y-z), with the beam-theory stiffness EI / Delta_i (bending) and GJ / Delta_i (twist).
+The bending hinges stop at ``design.joint_bend_limit`` (1.1 theta_max / (N m)), where the slots of
+the serrated vertebrae close.
 
 Names (all predictable from the design):
 
@@ -19,11 +21,14 @@ Names (all predictable from the design):
 * joints: ``insertion`` (slide along the mount's +z, qpos = insertion depth d in m), and for the
   joint j (1..N m) of segment i: ``s{i}_j{j}_x``, ``s{i}_j{j}_y`` and ``s{i}_j{j}_z`` (twist).
   The joint belongs to the body after it (disc ``disc_s{i}_{j/m}`` when m divides j).
-* sites: ``base`` (base disc centre), ``tip`` (last disc centre), tendon holes
-  ``{body}_t{i}_{j}`` on every disc a tendon (i, j) passes (at ``pitch_radius`` and angle
-  ``tendon_angles[i-1][j]`` in the disc plane).
-* tendons ``tendon_s{i}_{j}`` (j = 0..k-1) from the base disc through every disc to the last disc of
-  segment i; one actuator of the same name per tendon; sensors ``tendon_s{i}_{j}_length``
+* sites: ``base`` (base disc centre), ``tip`` (last disc centre), and the tendon holes at
+  ``pitch_radius`` and angle ``tendon_angles[i-1][j]``: in every body a tendon (i, j) passes, the
+  hole ends ``{body}_t{i}_{j}_p`` and ``{body}_t{i}_{j}_d``, ``flexure_gap`` after the body's
+  proximal joint plane and before its distal one (the vertebrae of the paper's serrated printed
+  body, with the tendon free only across the flexure slots), and ``{body}_t{i}_{j}`` in the plane
+  of the base disc and of segment i's last disc, where the tendon starts and is anchored.
+* tendons ``tendon_s{i}_{j}`` (j = 0..k-1) from the base disc through every body to the last disc
+  of segment i; one actuator of the same name per tendon; sensors ``tendon_s{i}_{j}_length``
   (tendonpos, m) and ``tendon_s{i}_{j}_force`` (actuatorfrc, N).
 * camera ``tip``: on the last disc, looking along the tip's +z (the end camera); image up = tip -y.
 
@@ -373,21 +378,25 @@ def build_arm(
         geom.rgba = sleeve_rgba
         geom.friction = [0.3, 0.005, 0.0001]
 
-    def add_holes(body: mujoco.MjsBody, bname: str, first_segment: int) -> None:
-        for i in range(first_segment, n + 1):
-            for j in range(k):
-                b_ij = beta[i - 1, j]
-                body.add_site(
-                    name=f"{bname}_t{i}_{j}",
-                    pos=[r_pitch * math.cos(b_ij), r_pitch * math.sin(b_ij), 0.0],
-                    size=[0.0008],
-                    group=SITE_GROUP,
-                    rgba=[0.9, 0.9, 0.1, 1.0],
-                )
+    gap = float(design.flexure_gap)
+    bend_stop = design.joint_bend_limit
+    site_style = {"size": [0.0008], "group": SITE_GROUP, "rgba": [0.9, 0.9, 0.1, 1.0]}
+
+    def add_holes(body: mujoco.MjsBody, bname: str, ends: Sequence[tuple[str, float, int]]) -> None:
+        """Tendon hole sites: (suffix, axial position, first segment whose tendons use it)."""
+        for suffix, z, first in ends:
+            for i in range(first, n + 1):
+                for j in range(k):
+                    b_ij = beta[i - 1, j]
+                    body.add_site(
+                        name=f"{bname}_t{i}_{j}{suffix}",
+                        pos=[r_pitch * math.cos(b_ij), r_pitch * math.sin(b_ij), z],
+                        **site_style,
+                    )
 
     add_disc_geoms(base, "base")
     add_link_geoms(base, "base", 0.0, 0.5 * deltas[0], tip=False)
-    add_holes(base, "base", 1)
+    add_holes(base, "base", [("", 0.0, 1), ("_d", 0.5 * deltas[0] - gap, 1)])
 
     axes = [("x", [1.0, 0.0, 0.0]), ("y", [0.0, 1.0, 0.0])]
     if torsion:
@@ -405,7 +414,7 @@ def build_arm(
             body = parent_body.add_body(name=name, pos=[0.0, 0.0, d_i])
             for axis_name, axis in axes:
                 stiff = k_twist if axis_name == "z" else k_bend
-                body.add_joint(
+                joint = body.add_joint(
                     name=f"s{i}_j{j}_{axis_name}",
                     type=mujoco.mjtJoint.mjJNT_HINGE,
                     axis=axis,
@@ -414,6 +423,10 @@ def build_arm(
                     damping=damping_time * stiff,
                     armature=armature,
                 )
+                if axis_name != "z":
+                    # The flexure slot closes: a mechanical stop past theta_max.
+                    joint.limited = mujoco.mjtLimited.mjLIMITED_TRUE
+                    joint.range = [-bend_stop, bend_stop]
             if last:
                 b_top = 0.0
             elif j == per:
@@ -422,9 +435,14 @@ def build_arm(
                 b_top = 0.5 * d_i
             a_bot = -0.5 * d_i
             _body_inertial(body, design, a_bot, b_top, disc=is_disc)
+            ends = [("_p", a_bot + gap, i)]
+            if not last:
+                ends.append(("_d", b_top - gap, i + 1 if j == per else i))
+            if j == per:
+                ends.append(("", 0.0, i))  # the anchor of segment i's tendons (and only theirs)
+            add_holes(body, name, ends)
             if is_disc:
                 add_disc_geoms(body, name)
-                add_holes(body, name, i)
             add_link_geoms(body, name, a_bot, b_top, tip=last)
             parent_body = body
 
@@ -450,13 +468,23 @@ def build_arm(
     cum_len = np.cumsum(lengths)
     tendon_rgba = [0.95, 0.95, 0.95, 1.0]
     for i in range(1, n + 1):
-        path = ["base"] + [f"disc_s{s}_{v}" for s in range(1, i + 1) for v in range(1, big_n + 1)]
+        path = [
+            f"disc_s{s}_{jj // m}" if jj % m == 0 else f"link_s{s}_{jj}"
+            for s in range(1, i + 1)
+            for jj in range(1, per + 1)
+        ]
         for j in range(k):
             tname = f"tendon_s{i}_{j}"
             tendon = spec.add_tendon(name=tname, width=0.0006, rgba=tendon_rgba)
             if tendon_model == "spatial":
-                for bname in path:
-                    tendon.wrap_site(f"{bname}_t{i}_{j}")
+                # Base centre, then across every flexure from the hole end a before the joint to
+                # the hole end a after it, and into the anchor disc's centre.
+                sites = [f"base_t{i}_{j}", f"base_t{i}_{j}_d"]
+                for bname in path[:-1]:
+                    sites += [f"{bname}_t{i}_{j}_p", f"{bname}_t{i}_{j}_d"]
+                sites += [f"{path[-1]}_t{i}_{j}_p", f"{path[-1]}_t{i}_{j}"]
+                for site in sites:
+                    tendon.wrap_site(site)
             else:
                 b_ij = beta[i - 1, j]
                 cx, cy = r_pitch * math.sin(b_ij), -r_pitch * math.cos(b_ij)
