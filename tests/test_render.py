@@ -321,6 +321,22 @@ def test_side_by_side_puts_the_end_camera_on_the_right(replay: Replay) -> None:
     assert np.abs(left.astype(int) - right.astype(int)).mean() > 5
 
 
+def test_two_live_renderers_draw_into_their_own_contexts(replay: Replay) -> None:
+    box = mujoco.MjModel.from_xml_string(
+        '<mujoco><worldbody><light pos="0 0 2"/><geom type="box" size=".3 .3 .3"/>'
+        '<camera name="c" pos="0 -2 0" xyaxes="1 0 0 0 0 1"/></worldbody></mujoco>'
+    )
+    box_data = mujoco.MjData(box)
+    mujoco.mj_forward(box, box_data)
+    opts = RenderOptions(160, 120)
+    with FrameRenderer(replay.model, 160, 120) as a:
+        first = render_frame(a, replay, 1.0, opts).copy()
+        with FrameRenderer(box, 96, 64) as b:
+            b.render(box_data, ["c"])  # b's context is now the current one
+            np.testing.assert_array_equal(render_frame(a, replay, 1.0, opts), first)
+        np.testing.assert_array_equal(render_frame(a, replay, 1.0, opts), first)
+
+
 def test_tracking_camera_keeps_the_tip_in_the_middle(replay: Replay) -> None:
     with FrameRenderer(replay.model, 160, 120) as r:
         r.render(replay.pose(replay.end), ["track"])

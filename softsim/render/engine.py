@@ -196,7 +196,11 @@ class FrameRenderer:
         Returns the renderer's own (height, width, 3) uint8 array, overwritten by the next call:
         copy it to keep it.
         """
+        if self._gl is None:
+            raise RuntimeError("FrameRenderer: render() after close()")
         cams = [self.camera(v) for v in views]
+        # several renderers may be alive: draw into this one's context, not the last made
+        self._gl.make_current()
         if self._tip_site >= 0 and TRACK_CAMERA in views:
             self._cameras[TRACK_CAMERA].lookat[:] = data.site_xpos[self._tip_site]
         rects = (self._full,) if len(cams) == 1 else self._halves
@@ -309,6 +313,8 @@ class FrameRenderer:
     def close(self) -> None:
         """Free the GL context and render context (also done when the object is collected)."""
         if getattr(self, "_con", None) is not None:
+            if getattr(self, "_gl", None) is not None:
+                self._gl.make_current()  # mjr_freeContext frees the current context's objects
             self._con.free()
             self._con = None
         if getattr(self, "_gl", None) is not None:
