@@ -10,7 +10,6 @@ import numpy as np
 import pytest
 
 from softsim.cli import main as cli_main
-from softsim.commands.model import write_models
 from softsim.design import ArmDesign
 from softsim.errors import InputError
 from softsim.kinematics import chord_tendon_dl, vertebra_frames
@@ -26,6 +25,7 @@ from softsim.mjcf import (
     world_to_hole,
 )
 from softsim.mjcf.arm import straight_tendon_lengths
+from softsim.mjcf.files import write_models
 from softsim.paths import arc, join, straight
 
 MODELS = Path(__file__).resolve().parents[1] / "models"
