@@ -98,7 +98,6 @@ class Replay:
         self.time = t
         self._qpos = traj.qpos
         self._lerp_columns = ~_quaternion_columns(model)
-        self._world = np.asarray(traj.world_from_hole, float)
         self.tip_world = traj.to_world(traj.tip_position)
         path = traj.path_points if traj.path_points.shape[0] > 1 else traj.tip_reference
         self.path_world = simplify_polyline(traj.to_world(path))

@@ -25,6 +25,18 @@ from softsim.render.engine import LAYOUTS, QUALITIES, FrameOverlays, FrameRender
 from softsim.render.overlays import OVERLAY_KINDS
 from softsim.render.replay import Replay, forward_positions
 
+X264_PRESETS = (
+    "ultrafast",
+    "superfast",
+    "veryfast",
+    "faster",
+    "fast",
+    "medium",
+    "slow",
+    "slower",
+    "veryslow",
+)
+
 
 class OutputError(InputError):
     """An output file or folder cannot be written; the message names it and why."""
@@ -77,6 +89,11 @@ class RenderOptions:
             raise InputError(
                 f"overlays: unknown {', '.join(sorted(unknown))}; expected any of "
                 f"{', '.join(OVERLAY_KINDS)}"
+            )
+        if self.encoder_preset not in X264_PRESETS:
+            raise InputError(
+                f"encoder_preset: expected one of {', '.join(X264_PRESETS)}, "
+                f"got {self.encoder_preset!r}"
             )
         if not 0 <= self.crf_quality <= 10:
             raise InputError(f"crf_quality: expected 0..10, got {self.crf_quality!r}")
