@@ -210,6 +210,44 @@ def test_frame_times_follow_simulation_time_not_samples(replay: Replay) -> None:
     np.testing.assert_allclose(q, 0.5 * (replay.trajectory.qpos[3] + replay.trajectory.qpos[4]))
 
 
+def test_live_recorder_samples_simulation_time_not_control_ticks(
+    model: mujoco.MjModel, tmp_path: Path
+) -> None:
+    from softsim.render import LiveRecorder
+
+    traj = make_trajectory(model)
+    data = mujoco.MjData(model)
+    out = tmp_path / "live.mp4"
+    with LiveRecorder(model, out, RenderOptions(160, 120, fps=10)) as rec:
+        for k in range(0, 101):  # control ticks at 100 Hz for 1 s
+            data.time = 0.01 * k
+            data.qpos[:] = traj.qpos[round(data.time * 50)]  # the recorded motion, 50 Hz
+            rec(data)
+        assert not out.exists()  # appears only when the block ends
+    frames, size = decode(out)
+    assert len(frames) == 11 and size == (160, 120)  # 0, 0.1, ..., 1.0 s
+    # each frame shows the state at its frame time: the replay's frame at that time, not another
+    replay = Replay(traj, model)
+    bare = RenderOptions(160, 120, overlays=())
+    with FrameRenderer(model, 160, 120) as r:
+        expected = [render_frame(r, replay, 0.1 * k, bare).astype(int) for k in range(11)]
+
+    moving = np.abs(expected[10] - expected[0]).max(axis=-1) > 30  # where the arm moved
+
+    def diff(a: np.ndarray, b: np.ndarray) -> float:
+        return float(np.abs(a.astype(int) - b).max(axis=-1)[moving].mean())
+
+    assert moving.sum() > 20
+    for k, frame in enumerate(frames):
+        assert diff(frame, expected[k]) < 15  # H.264 noise only
+    assert diff(frames[10], expected[0]) > 3 * diff(frames[10], expected[10])
+    with pytest.raises(RuntimeError, match="run diverged"):
+        with LiveRecorder(model, tmp_path / "failed.mp4", RenderOptions(160, 120)) as rec:
+            rec(data)
+            raise RuntimeError("run diverged")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["live.mp4"]
+
+
 # --- overlays ----------------------------------------------------------------------------------
 def test_overlay_colours_appear_where_the_geometry_projects(replay: Replay) -> None:
     width, height = 320, 240
