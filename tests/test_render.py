@@ -442,6 +442,25 @@ def test_backend_errors_say_which_backends_exist_and_their_packages(monkeypatch)
     assert "Cannot initialize a EGL device display" in str(err.value)
 
 
+def test_a_bad_backend_is_a_one_line_error_on_the_command_line(tmp_path: Path) -> None:
+    import subprocess
+    import sys
+
+    code = "import sys; from softsim.cli import main; sys.exit(main(sys.argv[1:]))"
+    env = {**os.environ, "MUJOCO_GL": "vulkan"}
+    proc = subprocess.run(
+        [sys.executable, "-c", code, "render", str(tmp_path / "t.npz"), "-o", "x.mp4"],
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert proc.returncode == 2
+    err = proc.stderr.strip()
+    assert len(err.splitlines()) == 1 and "Traceback" not in err
+    assert "MUJOCO_GL='vulkan'" in err and "libegl-mesa0" in err and "libosmesa6" in err
+
+
 def test_user_choice_of_backend_is_respected(monkeypatch) -> None:
     monkeypatch.setenv("MUJOCO_GL", "osmesa")
     assert render_gl.backend_name() == "osmesa"

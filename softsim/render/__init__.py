@@ -12,8 +12,20 @@ Typical use::
 """
 
 import os
+import sys
 
 os.environ.setdefault("MUJOCO_GL", "egl")
+
+from softsim.render import gl
+
+if "mujoco" not in sys.modules:
+    # MuJoCo loads the OpenGL back end named by MUJOCO_GL when it is imported: an unknown name
+    # or a missing system library fails right there, so say what to install instead
+    gl.check_backend_name()
+    try:
+        import mujoco  # noqa: F401
+    except Exception as exc:
+        raise gl.failure(gl.backend_name(), exc) from exc
 
 from softsim.render.engine import (
     LAYOUTS,
