@@ -15,8 +15,10 @@ Protocol (the cheapest one that is faithful; ``--check`` measures it against a l
 alone on its base, slide locked, no environment; a quintic ramp from the straight arm to the IK
 configuration in ``--ramp`` s, then a hold of ``--hold`` s; the scene's timestep, integrator,
 servos and the controllers' default gains and rate, through :func:`softsim.sim.run.run` (the same
-code path as ``softsim run``). Gravity "on" is 9.81 m/s^2 against the straight arm (it stands on
-its base, as in the ``paper_targets`` scenario), or ``--gravity-direction hanging`` / ``lateral``.
+code path as ``softsim run``). The scene, the physics options (timestep, integrator, servos), the
+controllers' rate and gains and the pre-roll are those of the ``paper_targets`` scenario (built by
+:func:`softsim.sim.run.build_scene`); gravity "on" is its 9.81 m/s^2 against the straight arm (it
+stands on its base), or ``--placement vertical`` (hanging) / ``horizontal`` (across the arm).
 
 Per target and run: the tip error at the end of the hold (the error a user sees after settling),
 the shape error of the backbone (every disc centre against the planned constant-curvature
@@ -35,6 +37,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import functools
 import io
 import math
 import multiprocessing
@@ -65,19 +68,12 @@ SETTLED_MM = 0.1
 RECORD_RATE = 10.0
 """Samples per second recorded (only the end of the hold is scored)."""
 THREAD_ENV = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
-GRAVITY_DIRECTIONS = {
-    "upright": (0.0, 0.0, -1.0),
-    "hanging": (0.0, 0.0, 1.0),
-    "lateral": (-1.0, 0.0, 0.0),
+PLACEMENT_WORDS = {
+    "upright": "against the straight arm (it stands on its base, as in paper_targets)",
+    "vertical": "along the straight arm (it hangs from its slide)",
+    "horizontal": "across the straight arm",
 }
-"""Unit gravity direction in the arm's base frame (z along the straight arm): ``upright`` = the
-arm stands on its base (the paper_targets scenario), ``hanging`` = it hangs from its slide
-(``placement = "vertical"``), ``lateral`` = gravity across the straight arm."""
-GRAVITY_WORDS = {
-    "upright": "against the straight arm (the arm stands on its base, as in paper_targets)",
-    "hanging": "along the straight arm (the arm hangs from its slide)",
-    "lateral": "across the straight arm",
-}
+"""Where gravity points for each scenario placement, in words for the summary."""
 
 
 # ----------------------------------------------------------------------------------------------
@@ -147,36 +143,52 @@ def sample_targets(n: int, seed: int, design: ArmDesign) -> Targets:
 # physics (in the workers)
 
 
-_SCENES: dict[tuple[float, str], Any] = {}
+_SCENES: dict[tuple[str, float, str], Any] = {}
+BASE_SCENARIO = "paper_targets"
+"""The scenario whose physics and control settings every run uses (timestep, integrator, servos,
+control rate, gains, pre-roll, placement), with the targets and timing of this benchmark."""
 
 
-def arm_scene(design: ArmDesign, gravity: float, direction: str) -> Any:
-    """The arm alone on a locked base (no slide, no environment) as a :class:`Scene`.
+@functools.lru_cache(maxsize=8)
+def base_scenario(placement: str | None = None) -> Any:
+    """The base scenario, with another placement if asked."""
+    from softsim.scenario import load
 
-    The model is :func:`softsim.mjcf.arm_spec` with the scenario defaults (timestep, integrator,
-    length servos); its world frame is the arm's base frame (z along the straight arm).
+    base = load(BASE_SCENARIO)
+    return base if placement is None else base.replace(physics={"placement": placement})
+
+
+def arm_scene(placement: str, gravity: float) -> Any:
+    """The base scenario's scene with its gravity set: the arm alone (no NESF, no slide).
+
+    The floor stays in the model but collides with nothing: the upright arm's base is only
+    0.3 m above it, and targets below the base would otherwise be inside it (and contacts make a
+    step ten times dearer).
     """
-    key = (gravity, direction)
-    if key in _SCENES:
-        return _SCENES[key]
-    from softsim.mjcf import arm_spec
-    from softsim.scenario import PHYSICS_KEYS
-    from softsim.sim.run import Scene
+    key = (BASE_SCENARIO, gravity, placement)
+    if key not in _SCENES:
+        from softsim.sim.run import build_scene
 
-    spec = arm_spec(
-        design,
-        timestep=PHYSICS_KEYS["timestep"].default,
-        integrator=PHYSICS_KEYS["integrator"].default,
-    )
-    spec.delete(spec.actuator("insertion"))
-    spec.delete(spec.joint("insertion"))
-    for k in list(spec.keys):
-        spec.delete(k)
-    model = spec.compile()
-    model.opt.gravity[:] = np.array(GRAVITY_DIRECTIONS[direction]) * gravity
-    scene = Scene.from_model(model, design, name=f"arm g={gravity:g}")
-    _SCENES[key] = scene
-    return scene
+        scenario = base_scenario(placement).replace(physics={"gravity": gravity})
+        if not scenario.free_space or scenario.environment is not None:
+            raise SoftsimError(f"{BASE_SCENARIO}: expected a free-space scenario without an NESF")
+        scene = build_scene(scenario)
+        scene.model.geom_contype[scene.floor_geom] = 0
+        scene.model.geom_conaffinity[scene.floor_geom] = 0
+        _SCENES[key] = scene
+    return _SCENES[key]
+
+
+def controller(name: str, placement: str) -> Any:
+    """A controller with the base scenario's gains and rate."""
+    import dataclasses
+
+    from softsim.control import Gains, make
+
+    control = base_scenario(placement).control
+    names = {f.name for f in dataclasses.fields(Gains)}
+    gains = Gains(**{k: v for k, v in control.items() if k in names})
+    return make(name, gains, control["rate"])
 
 
 def _settled_shape(traj: Any) -> tuple[float, float]:
@@ -193,17 +205,19 @@ def run_target(job: dict[str, Any]) -> list[dict[str, Any]]:
     from softsim.plan import point_to_point
     from softsim.sim.run import run
 
-    design: ArmDesign = job["design"]
     p = np.asarray(job["target"], float)
+    design = arm_scene(job["placement"], job["gravities"][0]).design
     plan = point_to_point(
         p[None, :], design, move_time=job["ramp"], settle_time=job["hold"], start_hold=0.0
     )
     rows = []
+    preroll = job["preroll"]
     for gravity in job["gravities"]:
-        scene = arm_scene(design, gravity, job["direction"])
+        scene = arm_scene(job["placement"], gravity)
         for name in CONTROLLERS:
             t0 = time.perf_counter()
-            traj = run(scene, plan, name, record_rate=RECORD_RATE, progress=False)
+            ctrl = controller(name, job["placement"])
+            traj = run(scene, plan, ctrl, record_rate=RECORD_RATE, progress=False, preroll=preroll)
             wall = time.perf_counter() - t0
             e = traj.tip_error
             moved = float(np.linalg.norm(traj.tip_position[-1] - traj.tip_position[-2]))
@@ -239,7 +253,8 @@ def run_all(
     ramp: float,
     hold: float,
     workers: int,
-    direction: str,
+    placement: str,
+    preroll: float | None,
     progress: bool = True,
     label: str = "physics",
 ) -> list[dict[str, Any]]:
@@ -248,11 +263,11 @@ def run_all(
         {
             "index": i,
             "target": targets.points[i].tolist(),
-            "design": design,
             "ramp": ramp,
             "hold": hold,
             "gravities": (GRAVITY, 0.0),
-            "direction": direction,
+            "placement": placement,
+            "preroll": preroll,
         }
         for i in range(len(targets.points))
     ]
@@ -507,7 +522,10 @@ def summary_md(
 ) -> str:
     """The markdown summary (tables in mm / ms for humans)."""
     n = len(targets.points)
-    axis = GRAVITY_WORDS[args.gravity_direction]
+    axis = PLACEMENT_WORDS[args.placement]
+    scen = base_scenario(args.placement)
+    phys = {"timestep": arm_scene(args.placement, GRAVITY).model.opt.timestep}
+    ctl = scen.control
     lines = [
         "# IK against physics across the workspace",
         "",
@@ -520,8 +538,10 @@ def summary_md(
         f"over the (r, z) half-disc of reach {targets_reach(args):.2f} m with a uniform azimuth; "
         f"{targets.drawn} drawn, {sum(targets.rejected.values())} rejected by the IK "
         f"({', '.join(f'{k}: {v}' for k, v in sorted(targets.rejected.items())) or 'none'}).",
-        f"- protocol: arm alone, slide locked, quintic ramp {args.ramp:g} s + hold "
-        f"{args.hold:g} s, gravity 9.81 m/s^2 {axis} or off; scored at the end of the hold.",
+        f"- protocol: the `{BASE_SCENARIO}` scene and settings (arm alone, slide locked, "
+        f"timestep {phys['timestep']:g} s, control at {ctl['rate']:g} Hz), pre-roll "
+        f"{args.preroll:g} s, quintic ramp {args.ramp:g} s + hold {args.hold:g} s, gravity "
+        f"9.81 m/s^2 {axis} or off; scored at the end of the hold.",
         f"- wall time: **{wall:.0f} s** for {len(rows)} physics runs "
         f"({len(rows) / max(wall, 1e-9):.1f} runs/s, "
         f"{sum(r['sim_time_s'] for r in rows) / max(wall, 1e-9):.0f} simulated s per wall s).",
@@ -599,8 +619,9 @@ def summary_md(
             "",
             "## Is the short protocol faithful?",
             "",
-            f"The first {check['n']} targets again with a ramp of {check['ramp']:g} s and a "
-            f"hold of {check['hold']:g} s: the largest change of the settled values.",
+            f"The first {check['n']} targets again with the scenario's pre-roll of "
+            f"{check['preroll']:g} s, a ramp of {check['ramp']:g} s and a hold of "
+            f"{check['hold']:g} s: the largest change of the settled values.",
             "",
             "| controller | gravity | tip error: max change (mm) "
             "| shape error max: max change (mm) | long protocol tip error median (mm) |",
@@ -611,6 +632,17 @@ def summary_md(
                 f"| {c} | {'on' if g else 'off'} | {v['tip']:.4f} | {v['shape']:.4f} | "
                 f"{v['long_median']:.4f} |"
             )
+        lines += [
+            "",
+            "Median factor open/closed on these targets: "
+            + ", ".join(
+                f"gravity {'on' if g else 'off'} {check['short_factor'][g]:.0f}x with the short "
+                f"protocol, {check['factor'][g]:.0f}x with the long one"
+                for g in (GRAVITY, 0.0)
+            )
+            + " (the closed loop is still converging at the end of the short hold, so the "
+            "short protocol understates its advantage; the feed-forward controllers have settled).",
+        ]
     lines += [
         "",
         "Files: `ik_vs_physics.csv` (every run), `ik_vs_physics_heatmap.png`, "
@@ -647,8 +679,16 @@ def protocol_check(
         {},
     )
     ramp, hold = 2.0, 4.0
+    preroll = base_scenario().run["preroll"]
     long_rows = run_all(
-        sub, design, ramp, hold, args.workers, args.gravity_direction, label="protocol check"
+        sub,
+        design,
+        ramp,
+        hold,
+        args.workers,
+        args.placement,
+        preroll,
+        label="protocol check",
     )
     diff: dict[tuple[str, float], dict[str, float]] = {}
     for g in (GRAVITY, 0.0):
@@ -662,7 +702,19 @@ def protocol_check(
                 "shape": float(d_shape.max()),
                 "long_median": float(np.median(_col(long, "tip_error_mm"))),
             }
-    return {"n": n, "ramp": ramp, "hold": hold, "diff": diff}
+    factor = {g: closed_vs_open(long_rows, g)["median"] for g in (GRAVITY, 0.0)}
+    short_factor = {
+        g: closed_vs_open([r for r in rows if r["target"] < n], g)["median"] for g in (GRAVITY, 0.0)
+    }
+    return {
+        "n": n,
+        "ramp": ramp,
+        "hold": hold,
+        "preroll": preroll,
+        "diff": diff,
+        "factor": factor,
+        "short_factor": short_factor,
+    }
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -675,14 +727,28 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--ramp", type=float, default=1.0, help="ramp time (s)")
     ap.add_argument("--hold", type=float, default=1.4, help="hold time (s)")
     ap.add_argument("--check", type=int, default=12, help="targets re-run with a long protocol")
-    ap.add_argument("--gravity-direction", choices=tuple(GRAVITY_DIRECTIONS), default="upright")
+    ap.add_argument(
+        "--placement",
+        choices=tuple(PLACEMENT_WORDS),
+        default=None,
+        help=f"gravity's direction as a scenario placement (default: {BASE_SCENARIO}'s)",
+    )
+    ap.add_argument(
+        "--preroll",
+        type=float,
+        default=0.0,
+        help=f"pre-roll (s; {BASE_SCENARIO} has 1 s: it settles the straight arm, which changes "
+        "no settled result here, see the protocol check)",
+    )
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args(argv)
     if args.quick:
         args.targets = min(args.targets, 12)
         args.check = min(args.check, 3)
     out = args.out or ROOT / "benchmarks" / "results" / ("tmp" if args.quick else "")
-    design = ArmDesign()
+    base = base_scenario()
+    args.placement = args.placement or base.physics["placement"]
+    design = base.arm
 
     start = time.perf_counter()
     targets = sample_targets(args.targets, args.seed, design)
@@ -691,7 +757,9 @@ def main(argv: list[str] | None = None) -> int:
         t0 = time.perf_counter()
         ik.solve_batch(targets.points, design)
         batch_s = time.perf_counter() - t0
-    rows = run_all(targets, design, args.ramp, args.hold, args.workers, args.gravity_direction)
+    rows = run_all(
+        targets, design, args.ramp, args.hold, args.workers, args.placement, args.preroll
+    )
     wall = time.perf_counter() - start
     check = protocol_check(targets, rows, design, args) if args.check > 0 else None
 

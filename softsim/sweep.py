@@ -220,12 +220,14 @@ def perturb_model(scene: Any, pert: Perturbation) -> None:
 
 def _add_point_mass(m: Any, body: int, site: int, mass: float) -> None:
     """Add a point mass at a site to its body: new mass, centre of mass and inertia."""
-    from softsim.mjcf._common import matrix_from_quat, quat_from_matrix
+    import mujoco
 
     m0 = float(m.body_mass[body])
     c0 = np.array(m.body_ipos[body])
     p = np.array(m.site_pos[site])
-    rot = matrix_from_quat(np.array(m.body_iquat[body]))
+    flat = np.zeros(9)
+    mujoco.mju_quat2Mat(flat, np.array(m.body_iquat[body]))
+    rot = flat.reshape(3, 3)
     inertia = rot @ np.diag(m.body_inertia[body]) @ rot.T
     total = m0 + mass
     c = (m0 * c0 + mass * p) / total
@@ -240,7 +242,9 @@ def _add_point_mass(m: Any, body: int, site: int, mass: float) -> None:
     m.body_mass[body] = total
     m.body_ipos[body] = c
     m.body_inertia[body] = np.maximum(values, 1e-12)
-    m.body_iquat[body] = quat_from_matrix(vectors)
+    quat = np.zeros(4)
+    mujoco.mju_mat2Quat(quat, np.ascontiguousarray(vectors).reshape(-1))
+    m.body_iquat[body] = quat
 
 
 def _noisy(controller: Any, sigma: float, seed: int) -> Any:
