@@ -15,30 +15,27 @@ ONE = ArmDesign(segment_lengths=(0.25,))
 ARM = ArmDesign()
 
 
-def test_feedforward_tension_of_one_bent_segment_matches_the_disc_chain_statics() -> None:
-    """Beam theory for the model's disc chain (N discs, joints midway, tendon in chords).
+def test_feedforward_tension_of_one_bent_segment_matches_the_vertebra_chain_statics() -> None:
+    """Beam theory for the model's vertebra chain (N joints, tendon free only across the flexures).
 
-    Bent evenly by theta, a segment's tendon at the bend's side is l = L cos x - r theta sinc x
-    long (x = theta / 2N: chords of the joint-to-joint links, each turned by theta / N), so
-    -dl/dtheta = r cos x + (L / 2N) sin x; equilibrium with the rod, EI theta / L, gives
-    T = EI theta / (L (r cos x + (L/2N) sin x)). For N -> infinity this is the continuous
-    T = EI theta / (L r) (kappa = T r / EI).
+    Bent evenly by theta, each joint turns by 2x (x = theta / 2N) and a tendon at the bend's side
+    crosses it on a free span from a point a (``flexure_gap``) before the joint plane to a point a
+    after it, 2 a cos x - 2 r sin x long; so -dl/dtheta = r cos x + a sin x, and equilibrium with
+    the rod, EI theta / L, gives T = EI theta / (L (r cos x + a sin x)). For N -> infinity this is
+    the continuous T = EI theta / (L r) (kappa = T r / EI).
     """
     theta = math.radians(60.0)
     big_n, length, r = ONE.vertebrae_per_segment, ONE.segment_lengths[0], ONE.pitch_radius
+    gap = ONE.flexure_gap
     x = theta / (2 * big_n)
-    expected = (
-        ONE.bending_stiffness
-        * theta
-        / (length * (r * math.cos(x) + length / (2 * big_n) * math.sin(x)))
-    )
+    expected = ONE.bending_stiffness * theta / (length * (r * math.cos(x) + gap * math.sin(x)))
     t = control.feedforward_tension(
         np.array([[theta, 0.0]]), ONE, np.zeros(3), control.MassModel.from_design(ONE)
     )
     assert t[0] == pytest.approx(expected, rel=1e-5)  # the tendon at beta = 0 pulls
     assert t[1:] == pytest.approx([0.0, 0.0, 0.0], abs=1e-9)
     continuous = ONE.bending_stiffness * theta / (length * r)
-    assert t[0] == pytest.approx(continuous, rel=0.08)
+    assert t[0] == pytest.approx(continuous, rel=0.02)
 
 
 def test_feedforward_tension_splits_an_oblique_bend_between_two_tendons() -> None:

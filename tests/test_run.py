@@ -175,7 +175,7 @@ def write_scenario(tmp_path, extra: str = "") -> str:
     path = tmp_path / "tiny.toml"
     path.write_text(
         'description = "one short move"\n'
-        '[physics]\nplacement = "upright"\ntimestep = 0.004\n'
+        '[physics]\nplacement = "upright"\n'
         "[run]\npreroll = 0.2\n"
         '[plan]\nkind = "targets"\ntargets = [[0.2, 0.1, 0.6]]\nmove_time = 0.6\n'
         "settle_time = 0.6\n" + extra
