@@ -17,7 +17,7 @@ import numpy as np
 
 from softsim.errors import InputError
 from softsim.render import gl
-from softsim.render.overlays import OverlayDrawer, OverlayStyle
+from softsim.render.overlays import OverlayDrawer, OverlayStyle, simplify_indices
 
 TRACK_CAMERA = "track"
 TIP_CAMERA = "tip"
@@ -27,6 +27,8 @@ FAST_SLICES = 12
 """Slices of round geoms in the ``fast`` preset (MuJoCo's default is 28)."""
 FAST_STACKS = 8
 """Stacks of capsules and spheres in the ``fast`` preset (MuJoCo's default is 16)."""
+TENDON_TOLERANCE = 3e-4
+"""Tendon chords within this distance (m) of a longer line are merged into it (fast preset)."""
 
 
 class UnknownCameraError(InputError):
@@ -231,7 +233,9 @@ class FrameRenderer:
         return self._frame
 
     def _tendons(self, data: mujoco.MjData, scene: mujoco.MjvScene) -> None:
-        """Each tendon's path (its wrap points, split at pulleys) as 1-2 pixel GL lines."""
+        """Each tendon's path (its wrap points, split at pulleys) as 1-2 pixel GL lines; chords
+        that continue each other within :data:`TENDON_TOLERANCE` are drawn as one line (the
+        straight stretches of the arm collapse to a few lines)."""
         wrap_obj, wrap_xpos = data.wrap_obj.reshape(-1), data.wrap_xpos.reshape(-1, 3)
         for t in range(self.model.ntendon):
             adr, num = int(data.ten_wrapadr[t]), int(data.ten_wrapnum[t])
@@ -240,8 +244,10 @@ class FrameRenderer:
             start = adr
             for j in range(adr, adr + num + 1):
                 if j == adr + num or wrap_obj[j] == -2:
+                    pts = wrap_xpos[start:j]
+                    keep = simplify_indices(pts, TENDON_TOLERANCE, len(pts))
                     self.drawer.polyline(
-                        scene, wrap_xpos[start:j], "tendon", self._tendon_px, self._tendon_rgba[t]
+                        scene, pts[keep], "tendon", self._tendon_px, self._tendon_rgba[t]
                     )
                     start = j + 1
 
