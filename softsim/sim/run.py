@@ -325,11 +325,14 @@ class _Progress:
     """A one-line progress printer on stderr (no dependency), updated at most twice a second."""
 
     def __init__(self, label: str, total: float, enabled: bool) -> None:
+        # only on a terminal: redrawn lines would fill a log file
+        enabled = enabled and sys.stderr.isatty()
         self.label, self.total, self.enabled = label, total, enabled
         self.start = _time.perf_counter()
         self.last = -1.0
 
     def update(self, t: float, force: bool = False) -> None:
+        """Redraw the line (at most twice a second unless forced)."""
         if not self.enabled:
             return
         now = _time.perf_counter()
@@ -451,27 +454,67 @@ def _collect_contacts(
     time_offset: float,
     force6: np.ndarray,
 ) -> int:
-    """Append the arm-environment contacts of the current state; returns the floor contacts."""
+    """Append the arm-environment contacts of the current state; returns the floor contacts.
+
+    Stores geom ids per tick (names are looked up once at the end). With elliptic friction cones
+    the normal force is the first constraint force of each contact (as ``mj_contactForce`` gives
+    it), read for all contacts at once.
+    """
     m = scene.model
     arm_geom = scene.arm_geom
     con = data.contact
-    g = con.geom[: data.ncon]
+    n = data.ncon
+    g = con.geom[:n]
     a_first = arm_geom[g[:, 0]]
     other = np.where(a_first, g[:, 1], g[:, 0])
     armg = np.where(a_first, g[:, 0], g[:, 1])
     touching = arm_geom[g[:, 0]] ^ arm_geom[g[:, 1]]
-    t = float(data.time) + time_offset
-    for c in np.nonzero(touching & scene.env_geom[other])[0]:
-        mujoco.mj_contactForce(m, data, int(c), force6)
-        out["time"].append(t)
-        out["g1"].append(scene.geom_names[armg[c]])
-        out["g2"].append(scene.geom_names[other[c]])
-        out["b1"].append(scene.body_names[m.geom_bodyid[armg[c]]])
-        out["b2"].append(scene.body_names[m.geom_bodyid[other[c]]])
-        out["pen"].append(max(0.0, -float(con.dist[c])))
-        out["force"].append(abs(float(force6[0])))
-        out["pos"].append(scene.to_hole(con.pos[c]))
+    sel = np.nonzero(touching & scene.env_geom[other])[0]
+    if sel.size:
+        if m.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC:
+            adr = con.efc_address[:n][sel]
+            force = np.where(adr >= 0, data.efc_force[np.maximum(adr, 0)], 0.0)
+        else:
+            force = np.empty(sel.size)
+            for k, c in enumerate(sel):
+                mujoco.mj_contactForce(m, data, int(c), force6)
+                force[k] = force6[0]
+        out["time"].append(np.full(sel.size, float(data.time) + time_offset))
+        out["g1"].append(armg[sel])
+        out["g2"].append(other[sel])
+        out["pen"].append(np.maximum(0.0, -con.dist[:n][sel]))
+        out["force"].append(np.abs(force))
+        out["pos"].append(scene.to_hole(con.pos[:n][sel]))
     return int(np.sum(touching & scene.floor_geom[other]))
+
+
+def _contact_arrays(scene: Scene, out: dict[str, list[Any]]) -> dict[str, Any]:
+    """The collected contacts as the trajectory's contact arrays (names for the geom ids)."""
+    if not out["time"]:
+        return {
+            "time": np.zeros(0),
+            "g1": [],
+            "g2": [],
+            "b1": [],
+            "b2": [],
+            "pen": np.zeros(0),
+            "force": np.zeros(0),
+            "pos": np.zeros((0, 3)),
+        }
+    g1 = np.concatenate(out["g1"])
+    g2 = np.concatenate(out["g2"])
+    body = scene.model.geom_bodyid
+    names, bodies = scene.geom_names, scene.body_names
+    return {
+        "time": np.concatenate(out["time"]),
+        "g1": [names[i] for i in g1],
+        "g2": [names[i] for i in g2],
+        "b1": [bodies[body[i]] for i in g1],
+        "b2": [bodies[body[i]] for i in g2],
+        "pen": np.concatenate(out["pen"]),
+        "force": np.concatenate(out["force"]),
+        "pos": np.concatenate(out["pos"]).reshape(-1, 3),
+    }
 
 
 _WARNING_INDEX = np.array([int(w) for w in INSTABILITY_WARNINGS])
@@ -662,6 +705,7 @@ def run(
         "floor_contacts": floor_contacts,
         "has_environment": env is not None,
     }
+    con = _contact_arrays(scene, contacts)
     traj = Trajectory(
         time=times,
         tip_position=np.asarray(rec["tip"]),
@@ -682,14 +726,14 @@ def run(
         targets=np.array([c.point for c in plan.checkpoints]).reshape(-1, 3),
         checkpoint_time=np.array([c.time for c in plan.checkpoints]),
         path_points=plan.path_points,
-        contact_time=np.asarray(contacts["time"]),
-        contact_geom1=contacts["g1"],
-        contact_geom2=contacts["g2"],
-        contact_body1=contacts["b1"],
-        contact_body2=contacts["b2"],
-        contact_penetration=np.asarray(contacts["pen"]),
-        contact_normal_force=np.asarray(contacts["force"]),
-        contact_position=np.asarray(contacts["pos"]).reshape(-1, 3),
+        contact_time=con["time"],
+        contact_geom1=con["g1"],
+        contact_geom2=con["g2"],
+        contact_body1=con["b1"],
+        contact_body2=con["b2"],
+        contact_penetration=con["pen"],
+        contact_normal_force=con["force"],
+        contact_position=con["pos"],
         world_from_hole=scene.world_from_hole,
         meta=meta,
     )
