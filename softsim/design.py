@@ -20,10 +20,8 @@ class DesignError(InputError):
     """A design parameter is out of range; the message names the field, value and expectation."""
 
 
-BEND_STOP = 1.1
-"""Mechanical bend stop of the vertebra chain as a multiple of theta_max."""
-GAP_MARGIN = 1.1
-"""Automatic flexure gap over the least that keeps a tendon's free span open at the stop."""
+SPAN_CLOSURE = 1.71
+"""Automatic flexure gap: a tendon's free span closes at this multiple of theta_max per joint."""
 
 
 def _frozen(a: np.ndarray) -> np.ndarray:
@@ -155,10 +153,10 @@ class ArmDesign:
             vertebrae whose tendon holes run almost up to the narrow slots where it flexes; a
             tendon is free only across the slot, so it keeps its moment arm (kappa = T r / EI)
             where a tendon strung from disc centre to disc centre would bend the arm ~10% more at
-            90 deg. The slots close at :attr:`joint_bend_limit` (1.1 theta_max / (N m) per
-            bending hinge, a mechanical stop in the model). ``None`` picks the gap at which a
-            tendon's free span stays open up to that stop in any bending plane, with a 10% margin:
-            1.1 r tan(sqrt(2) joint_bend_limit / 2) (1.8 mm for the default arm).
+            90 deg. The inner tendon's free span closes when a joint turns by
+            :attr:`span_closure_angle` = 2 atan(gap / r); beyond that the model is not valid.
+            ``None`` puts the closure at 1.71 theta_max / (N m), well past any bend the IK
+            commands: gap = r tan(1.71 theta_max / (2 N m)) (1.8 mm for the default arm).
         disc_thickness: axial thickness of a vertebra disc (m), 3 mm.
         disc_density: density of the printed discs (kg/m^3), PLA 1240.
         max_tension: largest tendon tension an actuator may apply (N). 200 N: half the 400 N the
@@ -221,13 +219,10 @@ class ArmDesign:
 
     def _resolve_flexure_gap(self) -> None:
         joints = self.vertebrae_per_segment * self.links_per_vertebra
-        # A diagonal bend turns both hinges of a joint to the stop: sqrt(2) times the limit.
-        least = self.pitch_radius * math.tan(
-            math.sqrt(2.0) * BEND_STOP * self.theta_max / (2 * joints)
-        )
+        least = self.pitch_radius * math.tan(self.theta_max / (2 * joints))
         most = 0.5 * min(self.segment_lengths) / joints
         if self.flexure_gap is None:
-            gap = GAP_MARGIN * least
+            gap = self.pitch_radius * math.tan(SPAN_CLOSURE * self.theta_max / (2 * joints))
             if gap > most:
                 raise DesignError(
                     f"flexure_gap: the automatic gap {gap:.6g} m (for theta_max "
@@ -240,20 +235,19 @@ class ArmDesign:
             if not least < gap <= most:
                 raise DesignError(
                     f"flexure_gap: expected a value in ({least:.6g}, {most:.6g}] m (wide enough "
-                    "that a tendon's free span stays open up to the joint bend stop, at most half "
-                    f"the joint spacing), got {self.flexure_gap!r}"
+                    "that a tendon's free span stays open when a segment bends to theta_max, at "
+                    f"most half the joint spacing), got {self.flexure_gap!r}"
                 )
         object.__setattr__(self, "flexure_gap", gap)
 
     @property
-    def joint_bend_limit(self) -> float:
-        """Stop of each bending hinge of the physics chain (rad): 1.1 theta_max / (N m).
+    def span_closure_angle(self) -> float:
+        """Joint bend (rad) at which the inner tendon's free span across a flexure closes.
 
-        Where the serrated vertebrae's slots close; a segment can bend 10% past theta_max in a
-        hinge's own plane before the stop, so commands near theta_max never hit it.
+        2 atan(flexure_gap / pitch_radius); past it the tendon would pass through the joint, so
+        the physics model is only valid for smaller bends per joint.
         """
-        joints = self.vertebrae_per_segment * self.links_per_vertebra
-        return BEND_STOP * self.theta_max / joints
+        return 2.0 * math.atan(float(self.flexure_gap) / self.pitch_radius)
 
     @staticmethod
     def _check_angles(value: object, n: int, k: int) -> tuple[tuple[float, ...], ...]:

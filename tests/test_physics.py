@@ -227,3 +227,19 @@ def test_non_convergence_is_reported() -> None:
 def test_bad_input_names_the_field(kwargs: dict, field: str) -> None:
     with pytest.raises(InputError, match=field.replace("[", r"\[").replace("]", r"\]")):
         settle(DESIGN, **kwargs)
+
+
+def test_settle_flags_a_bend_past_the_free_span_closure() -> None:
+    """A tendon's free span closes at 2 atan(gap / r) per joint; settle says so past it."""
+    design = ArmDesign(segment_lengths=(0.25,), max_tension=400.0)
+    closure = 2 * math.atan(design.flexure_gap / design.pitch_radius)
+    assert design.span_closure_angle == pytest.approx(closure, rel=1e-12)
+    assert closure > design.theta_max / design.vertebrae_per_segment
+    # CC theory: this tension bends the segment to 2 theta_max, past the closure per joint.
+    tension = 2.0 * design.theta_max / 0.25 * design.bending_stiffness / design.pitch_radius
+    assert 2.0 * design.theta_max / design.vertebrae_per_segment > closure
+    ten = np.zeros((1, 4))
+    ten[0, 0] = tension
+    with pytest.warns(SettleWarning, match="free span"):
+        res = settle(design, tensions=ten, gravity=False)
+    assert not res.converged

@@ -11,8 +11,6 @@ midway between body centres, at u = U_{i-1} + (j - 1/2) Delta_i (j = 1..N m), so
 links of the chain are half-links. Every joint is two bending hinges about the child body's local x
 and y axes and (``torsion=True``) one twist hinge about its z axis, applied in that order
 (intrinsic x-y-z), with the beam-theory stiffness EI / Delta_i (bending) and GJ / Delta_i (twist).
-The bending hinges stop at ``design.joint_bend_limit`` (1.1 theta_max / (N m)), where the slots of
-the serrated vertebrae close.
 
 Names (all predictable from the design):
 
@@ -379,7 +377,6 @@ def build_arm(
         geom.friction = [0.3, 0.005, 0.0001]
 
     gap = float(design.flexure_gap)
-    bend_stop = design.joint_bend_limit
     site_style = {"size": [0.0008], "group": SITE_GROUP, "rgba": [0.9, 0.9, 0.1, 1.0]}
 
     def add_holes(body: mujoco.MjsBody, bname: str, ends: Sequence[tuple[str, float, int]]) -> None:
@@ -414,7 +411,7 @@ def build_arm(
             body = parent_body.add_body(name=name, pos=[0.0, 0.0, d_i])
             for axis_name, axis in axes:
                 stiff = k_twist if axis_name == "z" else k_bend
-                joint = body.add_joint(
+                body.add_joint(
                     name=f"s{i}_j{j}_{axis_name}",
                     type=mujoco.mjtJoint.mjJNT_HINGE,
                     axis=axis,
@@ -423,10 +420,7 @@ def build_arm(
                     damping=damping_time * stiff,
                     armature=armature,
                 )
-                if axis_name != "z":
-                    # The flexure slot closes: a mechanical stop past theta_max.
-                    joint.limited = mujoco.mjtLimited.mjLIMITED_TRUE
-                    joint.range = [-bend_stop, bend_stop]
+
             if last:
                 b_top = 0.0
             elif j == per:

@@ -340,8 +340,18 @@ def settle(
         jac = prob.jacobian(q, f)
     stiffness = -0.5 * (jac + jac.T)
     stable = bool(np.linalg.eigvalsh(stiffness).min() > 0.0)
+    closed = _closed_spans(prob, q, design) if design.tendons_per_segment else []
+    if closed:
+        converged = False
+        warnings.warn(
+            f"settle: {len(closed)} joints (first {closed[0]}) bent past "
+            f"{math.degrees(design.span_closure_angle):.2f} deg, where a tendon's free span "
+            "across the flexure closes; the model is not valid there",
+            SettleWarning,
+            stacklevel=2,
+        )
     result = _result(prob, design, q, converged, stable, iterations, residual, method, t_start)
-    if not converged:
+    if not converged and not closed:
         warnings.warn(
             f"settle: {method} solve did not converge after {iterations} iterations "
             f"(residual {residual:.3g} N m); the returned shape is the last iterate",
@@ -349,6 +359,24 @@ def settle(
             stacklevel=2,
         )
     return result
+
+
+def _closed_spans(prob: _Problem, q: np.ndarray, design: ArmDesign) -> list[str]:
+    """Joints (named by their x hinge) bent past the tendon free span's closure angle."""
+    m = prob.m
+    angle = dict(zip(prob.qadr.tolist(), q, strict=True))
+    names = []
+    for jnt in range(m.njnt):
+        name = m.joint(jnt).name
+        if not name.endswith("_x"):
+            continue
+        partner = m.joint(name[:-2] + "_y").id
+        bend = math.hypot(
+            angle.get(int(m.jnt_qposadr[jnt]), 0.0), angle.get(int(m.jnt_qposadr[partner]), 0.0)
+        )
+        if bend >= (1.0 - 1e-3) * design.span_closure_angle:  # a span at its closure stalls there
+            names.append(name[:-2])
+    return names
 
 
 def _solve_newton(
