@@ -1,14 +1,19 @@
 """Every shipped scenario with every controller: tip, shape, hole and contact metrics, speed.
 
-Run: ``.venv/bin/python benchmarks/scenarios.py [--controllers a,b] [--scenarios x,y]``. Prints a
-markdown table (mm in the columns that say so); the real-time factor is measured on this machine
-with one thread and the physics, control and recording all included.
+Run: ``.venv/bin/python benchmarks/scenarios.py [--controllers a,b] [--scenarios x,y]
+[--out benchmarks/results/scenarios.md]``. Prints a markdown table (mm in the columns that say so);
+the real-time factor is measured on this machine with one thread and the physics, control and
+recording all included, over wall-clock time and over this process's CPU time (which another
+program's load on a shared machine inflates less).
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import platform
+import tempfile
+from pathlib import Path
 
 from softsim import scenario
 from softsim.control import CONTROLLERS
@@ -36,13 +41,27 @@ def main() -> None:
     ap.add_argument("--scenarios", default="")
     ap.add_argument("--timestep", type=float, help="override the scenarios' physics timestep (s)")
     ap.add_argument("--rate", type=float, help="override the scenarios' control rate (Hz)")
+    ap.add_argument("--out", help="also write the table to this markdown file")
     args = ap.parse_args()
     names = [s for s in args.scenarios.split(",") if s] or [p.stem for p in scenario.shipped()]
-    print(f"machine: {platform.processor() or platform.machine()}, {platform.python_version()}")
-    print(f"timestep override: {args.timestep}, control rate override: {args.rate}")
+    import mujoco
+
+    lines: list[str] = []
+
+    def emit(line: str) -> None:
+        lines.append(line)
+        print(line, flush=True)
+
+    emit("# Scenario runs (benchmarks/scenarios.py)\n")
+    emit(
+        f"Machine: {platform.machine()}, {os.cpu_count()} cores, Python "
+        f"{platform.python_version()}, MuJoCo {mujoco.__version__}, one thread; load average "
+        f"at the start {os.getloadavg()[0]:.1f}. Timestep override: {args.timestep}, control "
+        f"rate override: {args.rate}.\n"
+    )
     head = ["scenario", "controller"] + [c[1] for c in COLUMNS] + ["marks"]
-    print("| " + " | ".join(head) + " |")
-    print("|" + "---|" * len(head))
+    emit("| " + " | ".join(head) + " |")
+    emit("|" + "---|" * len(head))
     for name in names:
         sc = scenario.load(name)
         if args.timestep:
@@ -57,7 +76,16 @@ def main() -> None:
                 cells.append("n/a" if v is None else fmt.format(v))
             marks = "met" if rep["passed"] else "missed"
             cells.append(marks if rep["expectations"] else "-")
-            print("| " + " | ".join(cells) + " |", flush=True)
+            emit("| " + " | ".join(cells) + " |")
+    emit(f"\nLoad average at the end: {os.getloadavg()[0]:.1f}.")
+    if args.out:
+        out = Path(args.out)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=out.parent, prefix=f".{out.name}.")
+        with os.fdopen(fd, "w") as fh:
+            fh.write("\n".join(lines) + "\n")
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, out)
 
 
 if __name__ == "__main__":
