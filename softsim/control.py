@@ -9,21 +9,25 @@ MuJoCo's C code. Three controllers:
     the paper's method: tendon length changes from the continuous constant-curvature map
     (:func:`softsim.kinematics.tendon_dl`); no model of the chain, the servos or gravity.
 ``compensated``
-    the disc chain's own tendon map (:func:`softsim.kinematics.chord_tendon_dl`) plus a
-    feed-forward tension: the tendons' share of the moment that bends each segment (EI kappa) and
-    that holds it against gravity (the moment of the weight beyond each section, averaged over the
-    segment), distributed over the segment's pull-only tendons; a length servo of gain kp then gets
-    the command ``l - T/kp`` so that it settles at length l while pulling with T. The slide gets the
-    weight it carries along its axis as a feed-forward too.
+    the vertebra chain's own tendon map (:func:`softsim.kinematics.chord_tendon_dl`) plus a
+    feed-forward tension from the chain's statics: by virtual work on the bending vectors w, the
+    tendons must supply the rod's elastic force K w (K = EI / L per segment) less the generalised
+    force of gravity on the arm's masses, through the chain's tendon Jacobian d l / d w; the
+    pull-only tensions come from non-negative least squares. A length servo of gain kp then gets
+    ``l - T/kp`` (it settles at length l while pulling with T) plus ``(kv/kp) dl/dt`` of the
+    planned rate (its damper then does not brake the planned motion); the slide gets the weight it
+    carries along its axis and its own velocity feed-forward.
 ``closed_loop``
     ``compensated`` plus feedback. Every tick it measures the simulated backbone (disc frames from
-    ``data.xpos``/``xmat``): the tip position and each segment's bending vector (the rotation
-    between the discs at its two ends). An integral correction ``z`` of the commanded bending
-    vectors is driven by the tip error through the damped pseudo-inverse of the kinematic tip
-    Jacobian (d tip / d w, 3 x 2n) and by the shape error in that Jacobian's null space (so the
-    shape tracks the plan wherever that does not move the tip), and an integral term on the slide
-    error corrects the insertion. At steady state the tip error is zero wherever the tip can be
-    moved and the remaining freedom of the arm is used to match the planned shape.
+    ``data.xpos``/``xmat``): the tip, each segment's bending vector (the rotation between the discs
+    at its two ends), the insertion depth and where the body crosses the entry plane. An integral
+    correction ``z`` of the commanded bending vectors and slide is driven, in task priority, by
+    (1) the tip error through the weighted damped pseudo-inverse of the kinematic tip Jacobian
+    [d tip/d w, d tip/d d] (the slide is the cheap way to move the tip along the insertion axis),
+    (2) where a hole is crossed, the body's offset there, within the tip task's null space, and
+    (3) the shape error (planned minus measured bending vectors and depth) in the null space of
+    both. At steady state the tip error is zero, the body crosses the hole where the plan does,
+    and the remaining freedom matches the planned shape.
 
 With ``actuator = "tension"`` (tension motors instead of length servos) ``compensated`` commands the
 feed-forward tensions and ``closed_loop`` the tensions of the corrected bending vectors;
@@ -45,7 +49,7 @@ from softsim.plan import Plan
 
 CONTROLLERS = ("open_loop", "compensated", "closed_loop")
 DEFAULT_CONTROLLER = "closed_loop"
-"""The controller that meets the scenario targets (see the notes' per-controller table)."""
+"""The controller that meets the scenario targets (benchmarks/scenarios.py compares all three)."""
 
 JACOBIAN_DAMPING = 1e-2
 """Damping of the tip-Jacobian pseudo-inverse (m): limits corrections near singular poses."""
