@@ -1,9 +1,12 @@
 """Run a :class:`softsim.plan.Plan` on the MuJoCo scene with a controller -> :class:`Trajectory`.
 
-:func:`run` steps the physics in MuJoCo's C code between control ticks (``mj_step`` with
-``nstep``), asks the controller for commands at each tick, records at a chosen rate, and stops when
-the simulation becomes unstable (a MuJoCo warning such as a bad ``qacc``, or a NaN), saying when and
-why. Same scene, plan and controller give the same numbers (single thread, fixed step).
+:func:`run` steps the physics in MuJoCo's C code between control ticks (``mujoco.rollout`` with
+one control row per physics step, so the commands ramp at their planned rates within a tick, or
+``mj_step`` with ``nstep`` when they hold), asks the controller for commands at each tick, records
+at a chosen rate, and stops when the simulation becomes unstable (a MuJoCo warning such as a bad
+``qacc``, or a NaN), saying when and why. A pre-roll with the plan held at its start lets the arm
+come to rest under gravity before t = 0. Same scene, plan and controller give the same numbers
+(single thread, fixed step).
 
 :func:`build_scene` makes the :class:`Scene` of a :class:`softsim.scenario.Scenario`: the MJCF
 scene of ``softsim.mjcf.scene_spec`` with the scenario's gravity, the slide removed for free-space
@@ -670,7 +673,7 @@ def run(
         status = f"plan incomplete: {plan.status}"
 
     times = np.asarray(rec["time"])
-    w, depth_ref, tip_ref, states = plan.sample_many(times)
+    _, depth_ref, tip_ref, states = plan.sample_many(times)
     configs = plan.configs_at(times)
     planned = backbone_points(configs, depth_ref, scene.design, scene.backbone_arclength)
     from softsim.kinematics import config_from_bending
@@ -737,7 +740,6 @@ def run(
         world_from_hole=scene.world_from_hole,
         meta=meta,
     )
-    del w
     return traj
 
 
