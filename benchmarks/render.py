@@ -125,7 +125,8 @@ def end_to_end(folder: Path) -> tuple[str, float | None, str]:
     wrote = [ln.strip() for ln in lines if ".mp4" in ln] or lines[-1:]
     if proc.returncode not in (0, 1):
         return "failed", wall, " / ".join(lines[-3:])
-    return "completed" if proc.returncode == 0 else "ran (scenario failed)", wall, wrote[0]
+    status = "completed" if proc.returncode == 0 else "ran (scenario failed)"
+    return status, wall, wrote[0].replace(str(folder), "<tmp>")
 
 
 def main() -> int:
