@@ -80,6 +80,19 @@ def test_shortened_scenario_meets_its_marks(reports, name: str) -> None:
     assert rep["passed"]
 
 
+@pytest.mark.parametrize("name", ["paper_targets", "straight_line", "curved_arc", "pipe_crossing"])
+def test_full_shipped_scenario_meets_the_issue_targets(name: str) -> None:
+    """The shipped files as they are (a few seconds each at the model's 10 ms step)."""
+    _, rep = run_scenario(scenario.load(name), progress=False)
+    assert rep["status"] == "completed"
+    assert rep["passed"], [e for e in rep["expectations"] if not e["ok"]]
+    limit = 1.0 if name == "paper_targets" else 2.0
+    assert rep["tip_error_final_mm"] <= limit
+    if name == "pipe_crossing":
+        assert rep["nesf_penetration_max_mm"] <= 0.5
+        assert rep["hole_rim_contacts"] == 0
+
+
 def test_paper_targets_each_target_within_1_mm(reports) -> None:
     traj, rep = reports["paper_targets"]
     at = rep["tip_error_at_targets_mm"]
