@@ -31,7 +31,7 @@
   <worldbody>
     <geom name="floor" class="collision" size="2 2 0.05" type="plane" conaffinity="2" group="0" material="grid"/>
     <camera name="overview" quat="0.225719 0.142494 0.514448 0.814917" pos="0.82864 1.24857 1.3622"/>
-    <camera name="side" quat="0.707107 -0.707107 0 0" pos="0.0795 1.66476 0.66855"/>
+    <camera name="side" quat="0 0 0.707107 0.707107" pos="0.0795 1.66476 0.66855"/>
     <camera name="axial" quat="0.707107 0 0 -0.707107" pos="0 0 1.6371" fovy="30"/>
     <light name="key" pos="0.6 -0.8 2.7871" dir="-0.379049 0.530669 -0.758098"/>
     <light name="fill" castshadow="false" pos="-0.8 0.6 2.2871" dir="0.530669 -0.379049 -0.758098" diffuse="0.35 0.35 0.4"/>

@@ -194,10 +194,9 @@ def scene_spec(
     centre = origin + rot @ centre_h
     span = float(np.linalg.norm(hi - lo) + l_tot)
     up = np.array([0.0, 0.0, 1.0])
-    if abs(rot[:, 2] @ up) > 0.99:
-        side_up = -rot[:, 2] * np.sign(rot[:, 2] @ up)
-    else:
-        side_up = up
+    # The side camera looks along the hole frame's y axis: world up unless it looks straight down,
+    # then "up" in the image is where the arm comes from (against the insertion direction).
+    side_up = up if abs(rot[:, 1] @ up) < 0.99 else -rot[:, 2]
     eye_side = centre - rot[:, 1] * 1.2 * span
     eye_over = centre + (-rot[:, 1] + 0.6 * rot[:, 0]) * 0.9 * span + up * 0.5 * span
     eye_axial = origin + rot @ np.array([0.0, 0.0, -l_tot - 0.35])
