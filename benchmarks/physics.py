@@ -326,9 +326,10 @@ def main() -> None:
         "cantilever: tip deflection vs P L^3 / 3 EI (P L^2 / EI = 0.03); elastica: tip distance "
         "from the BVP solution relative to its deflection (P L^2 / EI = 3); torsion: twist vs "
         "M L / GJ (n/a: without twist hinges the backbone is torsionally rigid); tendon 10/90: "
-        "tip angle of a one-segment arm vs T r L / EI for a 10 / 90 deg bend (the disc-to-disc "
-        "chords of a chain with m links per gap bend it more, by about kappa h^2 / (4 r m) in "
-        "this model; a continuous rod between discs would give kappa h^2 / (12 r))."
+        "tip angle of a one-segment arm vs T r L / EI for a 10 / 90 deg bend (each tendon is "
+        "free across a flexure from a = flexure_gap before the joint to a after it, so its "
+        "moment arm is r cos(d/2) + a sin(d/2) at a joint turned by d: about a d / (2 r) above r; "
+        "spatial tendons strung from disc centre to disc centre, a = h/2, gave +10.5% at 90 deg)."
     )
     emit()
     emit(
