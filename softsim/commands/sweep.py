@@ -87,16 +87,24 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("sweep: give a SCENARIO or --file SWEEP.toml")
     if not sweep.params and not sweep.grids:
         raise InputError("sweep: nothing to sweep (give --param KEY=V1,V2,... or a sweep file)")
-    result = sw.run(
-        sweep,
-        args.out,
-        workers=args.workers,
-        executor=args.executor,
-        address=args.address,
-        force=args.force,
-        trajectories=args.trajectories,
-        progress=not args.quiet,
-    )
+    try:
+        result = sw.run(
+            sweep,
+            args.out,
+            workers=args.workers,
+            executor=args.executor,
+            address=args.address,
+            force=args.force,
+            trajectories=args.trajectories,
+            progress=not args.quiet,
+        )
+    except KeyboardInterrupt:
+        print(
+            "\nsoftsim sweep: interrupted; the finished variants are kept (see sweep.csv): "
+            "re-run the same command to resume",
+            file=sys.stderr,
+        )
+        return 130
     print(sw.format_table(result.rows))
     n = len(result.rows)
     print(
