@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import csv
 import json
+import os
 from pathlib import Path
 
 import mujoco
@@ -34,6 +35,12 @@ def tiny(tmp_path: Path) -> Path:
     path = tmp_path / "tiny.toml"
     path.write_text(TINY)
     return path
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def _csv(path: Path) -> list[dict[str, str]]:
@@ -108,6 +115,7 @@ def test_tiny_sweep_runs_locally_and_resumes(tiny: Path, tmp_path: Path) -> None
     for row in result.rows:
         assert row.report["controller"] == row.variant.params["control.controller"]
     _check_table_equals_reports(result)
+    assert (result.csv.stat().st_mode & 0o777) == 0o666 & ~_umask()
     # the variants' own numbers differ (they are different controllers)
     assert result.rows[0].report["tip_error_rms_mm"] != result.rows[1].report["tip_error_rms_mm"]
 
