@@ -725,7 +725,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=7)
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--ramp", type=float, default=1.0, help="ramp time (s)")
-    ap.add_argument("--hold", type=float, default=1.4, help="hold time (s)")
+    ap.add_argument("--hold", type=float, default=2.0, help="hold time (s)")
     ap.add_argument("--check", type=int, default=12, help="targets re-run with a long protocol")
     ap.add_argument(
         "--placement",
