@@ -120,6 +120,46 @@ def extremes(rows: list[sw.Row]) -> list[str]:
     return lines
 
 
+def physics_notes(sweep: sw.Sweep) -> list[str]:
+    """Numbers that explain the table, from the base scenario's design and scene."""
+    import math
+
+    from softsim.scenario import from_dict
+    from softsim.sim.run import build_scene
+
+    scenario = from_dict(sweep.base, source=sweep.source, default_name=sweep.name)
+    design = scenario.arm
+    scene = build_scene(scenario)
+    ei = design.backbone.youngs_modulus * design.backbone.second_moment
+    big_l = design.total_length
+    g = scenario.physics["gravity"]
+    tip_cr = math.pi**2 * ei / (4.0 * big_l**2)
+    weight_cr = 7.837 * ei / big_l**2
+    arm_mass = float(scene.masses.mass.sum())
+    kp = scene.info().tendon_kp
+    lines = [
+        "Reading the table (numbers from the base scenario's design and scene):",
+        "",
+        f"- Tendon friction barely matters here because the tendons are length servos of gain "
+        f"kp = {kp:.3g} N/m: a dry friction F shifts a tendon's equilibrium by at most F / kp "
+        f"({4.0 / kp * 1e3:.3f} mm at 4 N); the servo simply pulls harder (see the tension "
+        "column). Real tendon-sheath friction grows with tension and wrap angle (capstan); "
+        "MuJoCo's tendon frictionloss is one constant force per tendon.",
+        f"- The upright arm is a column under its own weight: Euler's critical tip load "
+        f"pi^2 EI / (4 L^2) = {tip_cr:.3f} N ({tip_cr / g * 1e3:.0f} g at {g:g} m/s^2) and "
+        f"critical distributed weight 7.837 EI / L^2 = {weight_cr:.2f} N for EI = {ei:.4f} N m^2, "
+        f"L = {big_l:g} m. With the arm's {arm_mass * 1e3:.0f} g, Dunkerley's estimate puts a "
+        + ", ".join(
+            f"{m * 1e3:g} g payload at {100 * (m * g / tip_cr + arm_mass * g / weight_cr):.0f}%"
+            for m in (0.02, 0.05)
+        )
+        + " of the straight arm's buckling load: its lateral stiffness is mostly gone, and an "
+        "integral tip correction that does not know the payload can drive it over.",
+        "",
+    ]
+    return lines
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the sweep, write robustness.md and robustness.csv, print the table."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -161,6 +201,7 @@ def main(argv: list[str] | None = None) -> int:
         "",
         *table(result.rows),
         "",
+        *physics_notes(sweep),
         "Shape error, tendon load and the three targets separately:",
         "",
         *extremes(result.rows),
