@@ -14,10 +14,10 @@ rejected and the reasons counted. The reachable workspace is what is left.
 Protocol (the cheapest one that is faithful; ``--check`` measures it against a long one): the arm
 alone on its base, slide locked, no environment; a quintic ramp from the straight arm to the IK
 configuration in ``--ramp`` s, then a hold of ``--hold`` s; the scene's timestep, integrator,
-servos and the controllers' default gains and rate, through :func:`softsim.sim.run.run` (the same
+servos and the controllers' default gains and rate, through :func:`softsim.sim.runner.run` (the same
 code path as ``softsim run``). The scene, the physics options (timestep, integrator, servos), the
 controllers' rate and gains and the pre-roll are those of the ``paper_targets`` scenario (built by
-:func:`softsim.sim.run.build_scene`); gravity "on" is its 9.81 m/s^2 against the straight arm (it
+:func:`softsim.sim.runner.build_scene`); gravity "on" is its 9.81 m/s^2 against the straight arm (it
 stands on its base), or ``--placement vertical`` (hanging) / ``horizontal`` (across the arm).
 
 Per target and run: the tip error at the end of the hold (the error a user sees after settling),
@@ -167,7 +167,7 @@ def arm_scene(placement: str, gravity: float) -> Any:
     """
     key = (BASE_SCENARIO, gravity, placement)
     if key not in _SCENES:
-        from softsim.sim.run import build_scene
+        from softsim.sim.runner import build_scene
 
         scenario = base_scenario(placement).replace(physics={"gravity": gravity})
         if not scenario.free_space or scenario.environment is not None:
@@ -203,7 +203,7 @@ def _settled_shape(traj: Any) -> tuple[float, float]:
 def run_target(job: dict[str, Any]) -> list[dict[str, Any]]:
     """Every controller and gravity setting for one target: one result row each."""
     from softsim.plan import point_to_point
-    from softsim.sim.run import run
+    from softsim.sim.runner import run
 
     p = np.asarray(job["target"], float)
     design = arm_scene(job["placement"], job["gravities"][0]).design

@@ -66,7 +66,7 @@ def gl_renderer() -> str:
 def pipe_crossing_replay(trajectory: str | None) -> Replay:
     """The pipe crossing: a saved trajectory of it, or a fresh run (a few seconds of physics)."""
     from softsim import scenario
-    from softsim.sim.run import build_scene, run_scenario
+    from softsim.sim.runner import build_scene, run_scenario
 
     sc = scenario.load(SCENARIO)
     model = build_scene(sc).model

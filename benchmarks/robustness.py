@@ -125,7 +125,7 @@ def physics_notes(sweep: sw.Sweep) -> list[str]:
     import math
 
     from softsim.scenario import from_dict
-    from softsim.sim.run import build_scene
+    from softsim.sim.runner import build_scene
 
     scenario = from_dict(sweep.base, source=sweep.source, default_name=sweep.name)
     design = scenario.arm

@@ -17,7 +17,7 @@ from pathlib import Path
 
 from softsim import scenario
 from softsim.control import CONTROLLERS
-from softsim.sim.run import run_scenario
+from softsim.sim.runner import run_scenario
 
 COLUMNS = (
     ("status", "status", "{}"),

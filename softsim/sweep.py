@@ -286,14 +286,14 @@ def _noisy(controller: Any, sigma: float, seed: int) -> Any:
 
 @contextlib.contextmanager
 def _perturbed_pipeline(pert: Perturbation) -> Iterator[None]:
-    """Within the block, :func:`softsim.sim.run.run_scenario` builds perturbed scenes and
+    """Within the block, :func:`softsim.sim.runner.run_scenario` builds perturbed scenes and
     noisy-sensor controllers.
 
     ``run_scenario`` looks ``build_scene`` and ``make`` up in its module; they are wrapped for the
     duration of the block and restored after it, so the perturbed run is exactly the nominal
     pipeline (plan, pre-roll, gains, expectations) with the physics changed underneath.
     """
-    from softsim.sim import run as simrun
+    from softsim.sim import runner as simrun
 
     build, make = simrun.build_scene, simrun.make
 
@@ -318,10 +318,10 @@ def _perturbed_pipeline(pert: Perturbation) -> Iterator[None]:
 def run_perturbed(scenario: Any, pert: Perturbation) -> tuple[Any, dict[str, Any]]:
     """Plan, build, perturb, run and score a scenario: ``(trajectory, report)``.
 
-    :func:`softsim.sim.run.run_scenario` itself, with :func:`perturb_model` applied to the scene
+    :func:`softsim.sim.runner.run_scenario` itself, with :func:`perturb_model` applied to the scene
     it builds and the sensor noise to the controller it makes (see :func:`_perturbed_pipeline`).
     """
-    from softsim.sim import run as simrun
+    from softsim.sim import runner as simrun
 
     if pert.is_nominal:
         return simrun.run_scenario(scenario, progress=False)

@@ -1,6 +1,6 @@
 """What the physics did in one run, and its file format ``trajectory.npz`` (schema version 1).
 
-A :class:`Trajectory` is written by :func:`softsim.sim.run.run` and read by the metrics and the
+A :class:`Trajectory` is written by :func:`softsim.sim.runner.run` and read by the metrics and the
 renderer. Every array is SI (m, rad, N, s). Positions are in the **hole frame**: origin at the
 centre of the entry hole, z along the insertion direction (SPEC 6.1: with insertion depth d the
 arm base sits at z = d - L_tot, so at d = 0 a straight arm has its tip at the origin). A
@@ -48,7 +48,7 @@ key                              shape / dtype  meaning
 ================================ ============== =================================================
 
 ``meta`` holds ``schema`` (1), ``scenario_name``, ``scenario`` (the full scenario as
-:meth:`softsim.scenario.Scenario.to_dict`, from which ``softsim.sim.run.build_scene`` rebuilds the
+:meth:`softsim.scenario.Scenario.to_dict`, from which ``softsim.sim.build_scene`` rebuilds the
 MuJoCo model), ``controller``, ``timestep``, ``control_rate``, ``record_rate``, ``status``
 (``"completed"`` or why the run stopped), ``stop_time`` and ``stop_reason``, ``wall_time_s``,
 ``plan_time_s``, ``sim_time_s``, ``hole_radius`` and ``outer_radius`` (m), ``slide_locked``,

@@ -552,7 +552,7 @@ def test_a_short_pipe_crossing_run_renders_with_its_stills_and_plots(tmp_path: P
     does (small frames): the video decodes, the end camera sits on the right, plots exist."""
     from softsim import scenario
     from softsim.render import render_run
-    from softsim.sim.run import build_scene, run_scenario
+    from softsim.sim.runner import build_scene, run_scenario
 
     sc = scenario.load("pipe_crossing")
     traj, _ = run_scenario(sc, duration=0.5, progress=False)

@@ -18,7 +18,7 @@ import pytest
 
 from softsim import cli, metrics, scenario
 from softsim.plan import point_to_point
-from softsim.sim.run import build_scene, run, run_scenario
+from softsim.sim.runner import build_scene, run, run_scenario
 from softsim.trajectory import Trajectory
 
 SHORTER = {

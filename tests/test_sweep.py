@@ -217,7 +217,7 @@ def test_sweep_file_grids_are_a_union(tmp_path: Path, tiny: Path) -> None:
 
 def _small_scene() -> object:
     from softsim.scenario import from_dict
-    from softsim.sim.run import build_scene
+    from softsim.sim.runner import build_scene
 
     data = {
         "description": "small",
@@ -246,7 +246,7 @@ def test_perturbations_change_the_physics_as_stated() -> None:
 def test_tip_payload_is_a_point_mass_at_the_tip() -> None:
     """Same mass matrix and gravity forces as a welded point-mass body at the tip site."""
     from softsim.scenario import from_dict
-    from softsim.sim.run import build_scene
+    from softsim.sim.runner import build_scene
 
     data = {
         "description": "small",

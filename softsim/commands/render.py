@@ -100,7 +100,7 @@ def run(args: argparse.Namespace) -> int:
             raise InputError(f"--model {args.model}: cannot load ({exc})") from None
     elif args.scenario:
         from softsim import scenario as scenario_module
-        from softsim.sim.run import build_scene
+        from softsim.sim.runner import build_scene
 
         model = build_scene(scenario_module.load(args.scenario)).model
     else:
@@ -179,7 +179,7 @@ def after_run(args: argparse.Namespace, traj: Any, out_dir: Path, report: dict[s
         return
     from softsim import scenario as scenario_module
     from softsim.render import render_run
-    from softsim.sim.run import build_scene
+    from softsim.sim.runner import build_scene
 
     model = build_scene(scenario_module.load(args.scenario)).model
     result = render_run(traj, args.render_dir, model=model, progress=_progress_printer("rendering"))

@@ -188,7 +188,7 @@ def format_table(report: dict[str, Any]) -> str:
 def handle(args: argparse.Namespace) -> int:
     """Handler: run the scenario, write the outputs, print the table; 0 if it met its marks."""
     from softsim import scenario as scenario_module
-    from softsim.sim.run import run_scenario
+    from softsim.sim.runner import run_scenario
 
     sc = scenario_module.load(args.scenario)
     duration = _duration(args.duration)

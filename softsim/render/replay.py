@@ -263,7 +263,7 @@ def rebuild_model(trajectory: Trajectory) -> mujoco.MjModel:
             "explicitly (Replay(trajectory, model))"
         )
     from softsim import scenario as scenario_module
-    from softsim.sim import run as run_module
+    from softsim.sim import runner as run_module
 
     scenario = scenario_module.from_dict(scenario_dict, source="trajectory metadata")
     return run_module.build_scene(scenario).model
