@@ -9,7 +9,6 @@ reader expects (mm for errors and depths, s for time, N for tensions) and say so
 from __future__ import annotations
 
 import os
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -18,6 +17,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from softsim import metrics
+from softsim.atomic import atomic_path
 from softsim.errors import InputError
 from softsim.trajectory import Trajectory
 
@@ -33,25 +33,8 @@ def _figure() -> Figure:
 
 def _save(fig: Figure, path: str | os.PathLike[str]) -> Path:
     target = Path(path)
-    try:
-        target.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(
-            prefix=f".{target.stem}.", suffix=".partial.png", dir=target.parent
-        )
-    except OSError as exc:
-        raise InputError(
-            f"plot {target}: cannot write to {target.parent} ({exc.strerror})"
-        ) from None
-    os.close(fd)
-    try:
+    with atomic_path(target, suffix=".png") as tmp:
         fig.savefig(tmp, format="png")
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; give it a new file's permissions
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
     return target
 
 

@@ -81,6 +81,7 @@ from typing import Any
 
 import numpy as np
 
+from softsim.atomic import write_bytes
 from softsim.errors import InputError
 
 ALIASES: dict[str, str] = {
@@ -669,27 +670,9 @@ def _limit_threads() -> None:
 # files
 
 
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
 def write_atomic(path: Path, data: bytes | str) -> Path:
-    """Write through a temporary file in the same folder and a rename (with a new file's mode,
-    not mkstemp's 0600)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    raw = data.encode() if isinstance(data, str) else data
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(raw)
-        os.chmod(tmp, 0o666 & ~_umask())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
+    """Write through a temporary file in the same folder and a rename."""
+    return write_bytes(path, data.encode() if isinstance(data, str) else data)
 
 
 def _json_text(value: Any) -> str:

@@ -60,13 +60,13 @@ from __future__ import annotations
 
 import json
 import os
-import tempfile
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from softsim.atomic import atomic_path
 from softsim.errors import InputError
 
 SCHEMA_VERSION = 1
@@ -186,14 +186,8 @@ class Trajectory:
         arrays = {name: getattr(self, name) for name in _ARRAYS}
         meta = {"schema": SCHEMA_VERSION, **self.meta}
         arrays["meta"] = np.asarray(json.dumps(meta, sort_keys=True, default=_json_default))
-        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
-        try:
-            with os.fdopen(fd, "wb") as fh:
-                np.savez_compressed(fh, **arrays)
-            os.replace(tmp, target)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
+        with atomic_path(target) as tmp, open(tmp, "wb") as fh:
+            np.savez_compressed(fh, **arrays)
         return target
 
     @classmethod

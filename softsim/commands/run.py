@@ -15,7 +15,6 @@ import json
 import math
 import os
 import sys
-import tempfile
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -77,15 +76,11 @@ def _duration(value: str | None) -> float | None:
 
 
 def _atomic_write(path: Path, write: Callable[[Any], None], mode: str = "w") -> None:
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        kwargs: dict[str, Any] = {"newline": ""} if "b" not in mode else {}
-        with os.fdopen(fd, mode, **kwargs) as fh:
-            write(fh)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    from softsim.atomic import atomic_path
+
+    kwargs: dict[str, Any] = {"newline": ""} if "b" not in mode else {}
+    with atomic_path(path) as tmp, open(tmp, mode, **kwargs) as fh:
+        write(fh)
 
 
 def write_report(report: dict[str, Any], path: Path) -> None:

@@ -10,33 +10,18 @@ run. Load them with ``python -m mujoco.viewer --mjcf models/scene.xml`` or
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 
 import mujoco
 import numpy as np
 import trimesh
 
+from softsim.atomic import write_bytes
 from softsim.design import ArmDesign
 from softsim.errors import InputError
 from softsim.mjcf import EnvironmentDesign, arm_spec, environment_spec, scene_spec
 
 MESH_DIR = "meshes"
-
-
-def _atomic_write(path: Path, data: bytes) -> None:
-    """Write to a temporary file beside ``path`` and rename it into place."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def _externalise_meshes(spec: mujoco.MjSpec, outdir: Path, written: dict[str, bytes]) -> None:
@@ -51,7 +36,7 @@ def _externalise_meshes(spec: mujoco.MjSpec, outdir: Path, written: dict[str, by
         if rel in written and written[rel] != data:
             raise InputError(f"meshes: two different meshes are both named {mesh.name!r}")
         if rel not in written:
-            _atomic_write(outdir / rel, data)
+            write_bytes(outdir / rel, data)
             written[rel] = data
         mesh.uservert = []
         mesh.userface = []
@@ -78,7 +63,7 @@ def write_models(
         _externalise_meshes(spec, out, written)
         spec.modelfiledir = str(out.resolve())
         xml = spec.to_xml()
-        _atomic_write(out / name, xml.encode("utf-8"))
+        write_bytes(out / name, xml.encode("utf-8"))
         files.append(out / name)
     files.extend(out / rel for rel in sorted(written))
     for name in ("arm.xml", "nesf.xml", "scene.xml"):
