@@ -285,49 +285,29 @@ def _noisy(controller: Any, sigma: float, seed: int) -> Any:
     return NoisySensor()
 
 
-@contextlib.contextmanager
-def _perturbed_pipeline(pert: Perturbation) -> Iterator[None]:
-    """Within the block, :func:`softsim.sim.runner.run_scenario` builds perturbed scenes and
-    noisy-sensor controllers.
-
-    ``run_scenario`` looks ``build_scene`` and ``make`` up in its module; they are wrapped for the
-    duration of the block and restored after it, so the perturbed run is exactly the nominal
-    pipeline (plan, pre-roll, gains, expectations) with the physics changed underneath.
-    """
-    from softsim.sim import runner as simrun
-
-    build, make = simrun.build_scene, simrun.make
-
-    def perturbed_scene(scenario: Any) -> Any:
-        scene = build(scenario)
-        perturb_model(scene, pert)
-        return scene
-
-    def noisy_controller(*args: Any, **kwargs: Any) -> Any:
-        ctrl = make(*args, **kwargs)
-        if pert.sensor_noise > 0.0 and ctrl.needs_measurement:
-            ctrl = _noisy(ctrl, pert.sensor_noise, pert.seed)
-        return ctrl
-
-    simrun.build_scene, simrun.make = perturbed_scene, noisy_controller  # type: ignore[assignment]
-    try:
-        yield
-    finally:
-        simrun.build_scene, simrun.make = build, make  # type: ignore[assignment]
-
-
 def run_perturbed(scenario: Any, pert: Perturbation) -> tuple[Any, dict[str, Any]]:
     """Plan, build, perturb, run and score a scenario: ``(trajectory, report)``.
 
     :func:`softsim.sim.runner.run_scenario` itself, with :func:`perturb_model` applied to the scene
-    it builds and the sensor noise to the controller it makes (see :func:`_perturbed_pipeline`).
+    it builds and the sensor noise to the controller it makes, so a perturbed run is exactly the
+    nominal pipeline (plan, pre-roll, gains, expectations) with the physics changed underneath.
     """
-    from softsim.sim import runner as simrun
+    from softsim.sim.runner import run_scenario
 
     if pert.is_nominal:
-        return simrun.run_scenario(scenario, progress=False)
-    with _perturbed_pipeline(pert):
-        return simrun.run_scenario(scenario, progress=False)
+        return run_scenario(scenario, progress=False)
+
+    def noisy(ctrl: Any) -> Any:
+        if pert.sensor_noise > 0.0 and ctrl.needs_measurement:
+            return _noisy(ctrl, pert.sensor_noise, pert.seed)
+        return ctrl
+
+    return run_scenario(
+        scenario,
+        progress=False,
+        scene_hook=lambda scene: perturb_model(scene, pert),
+        controller_hook=noisy,
+    )
 
 
 # ----------------------------------------------------------------------------------------------

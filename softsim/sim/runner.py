@@ -18,6 +18,7 @@ from __future__ import annotations
 import math
 import sys
 import time as _time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -748,12 +749,22 @@ def run_scenario(
     controller: str | None = None,
     duration: float | None = None,
     progress: bool = True,
+    *,
+    scene_hook: Callable[[Scene], None] | None = None,
+    controller_hook: Callable[[Any], Any] | None = None,
 ) -> tuple[Trajectory, dict[str, Any]]:
-    """Plan, build, run and score a scenario: ``(trajectory, report)``."""
+    """Plan, build, run and score a scenario: ``(trajectory, report)``.
+
+    ``scene_hook(scene)`` may change the compiled model in place before the run (a perturbed
+    physics, say) and ``controller_hook(controller)`` may wrap the controller (sensor noise), so
+    a study changes what it needs and keeps the rest of the pipeline as ``softsim run`` has it.
+    """
     from softsim.plan import from_scenario
 
     plan = from_scenario(scenario)
     scene = build_scene(scenario)
+    if scene_hook is not None:
+        scene_hook(scene)
     c = scenario.control
     gains = Gains(
         tip_gain=c["tip_gain"],
@@ -762,6 +773,8 @@ def run_scenario(
         pretension=c["pretension"],
     )
     ctrl = make(controller or scenario.controller, gains, c["rate"])
+    if controller_hook is not None:
+        ctrl = controller_hook(ctrl)
     traj = run(
         scene,
         plan,
