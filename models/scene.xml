@@ -440,8 +440,8 @@
           <site name="disc_s1_1_t3_3_d" size="0.0008" pos="-0.00866025 -0.005 0.0106899" group="4" rgba="0.9 0.9 0.1 1"/>
           <body name="disc_s1_2" pos="0 0 0.025">
             <inertial pos="0 0 0" mass="0.00296586" diaginertia="1.32706e-07 1.32706e-07 1.43942e-07"/>
-            <joint name="s1_j2_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
             <joint name="s1_j2_y" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="0 1 0"/>
+            <joint name="s1_j2_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
             <joint name="s1_j2_z" stiffness="5.97906" damping="0.298953" pos="0 0 -0.0125"/>
             <geom name="disc_s1_2_visual" class="visual" size="0.0125 0.0015" type="cylinder" rgba="0.85 0.55 0.2 1"/>
             <geom name="disc_s1_2_rod" class="visual" size="0.0015 0.0125" quat="0 1 0 0" type="capsule" rgba="0.6 0.6 0.65 1"/>
@@ -504,8 +504,8 @@
               <site name="disc_s1_3_t3_3_d" size="0.0008" pos="-0.00866025 -0.005 0.0106899" group="4" rgba="0.9 0.9 0.1 1"/>
               <body name="disc_s1_4" pos="0 0 0.025">
                 <inertial pos="0 0 0" mass="0.00296586" diaginertia="1.32706e-07 1.32706e-07 1.43942e-07"/>
-                <joint name="s1_j4_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                 <joint name="s1_j4_y" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="0 1 0"/>
+                <joint name="s1_j4_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                 <joint name="s1_j4_z" stiffness="5.97906" damping="0.298953" pos="0 0 -0.0125"/>
                 <geom name="disc_s1_4_visual" class="visual" size="0.0125 0.0015" type="cylinder" rgba="0.85 0.55 0.2 1"/>
                 <geom name="disc_s1_4_rod" class="visual" size="0.0015 0.0125" quat="0 1 0 0" type="capsule" rgba="0.6 0.6 0.65 1"/>
@@ -568,8 +568,8 @@
                   <site name="disc_s1_5_t3_3_d" size="0.0008" pos="-0.00866025 -0.005 0.0106899" group="4" rgba="0.9 0.9 0.1 1"/>
                   <body name="disc_s1_6" pos="0 0 0.025">
                     <inertial pos="0 0 0" mass="0.00296586" diaginertia="1.32706e-07 1.32706e-07 1.43942e-07"/>
-                    <joint name="s1_j6_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                     <joint name="s1_j6_y" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="0 1 0"/>
+                    <joint name="s1_j6_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                     <joint name="s1_j6_z" stiffness="5.97906" damping="0.298953" pos="0 0 -0.0125"/>
                     <geom name="disc_s1_6_visual" class="visual" size="0.0125 0.0015" type="cylinder" rgba="0.85 0.55 0.2 1"/>
                     <geom name="disc_s1_6_rod" class="visual" size="0.0015 0.0125" quat="0 1 0 0" type="capsule" rgba="0.6 0.6 0.65 1"/>
@@ -632,8 +632,8 @@
                       <site name="disc_s1_7_t3_3_d" size="0.0008" pos="-0.00866025 -0.005 0.0106899" group="4" rgba="0.9 0.9 0.1 1"/>
                       <body name="disc_s1_8" pos="0 0 0.025">
                         <inertial pos="0 0 0" mass="0.00296586" diaginertia="1.32706e-07 1.32706e-07 1.43942e-07"/>
-                        <joint name="s1_j8_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                         <joint name="s1_j8_y" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="0 1 0"/>
+                        <joint name="s1_j8_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                         <joint name="s1_j8_z" stiffness="5.97906" damping="0.298953" pos="0 0 -0.0125"/>
                         <geom name="disc_s1_8_visual" class="visual" size="0.0125 0.0015" type="cylinder" rgba="0.85 0.55 0.2 1"/>
                         <geom name="disc_s1_8_rod" class="visual" size="0.0015 0.0125" quat="0 1 0 0" type="capsule" rgba="0.6 0.6 0.65 1"/>
@@ -696,8 +696,8 @@
                           <site name="disc_s1_9_t3_3_d" size="0.0008" pos="-0.00866025 -0.005 0.0106899" group="4" rgba="0.9 0.9 0.1 1"/>
                           <body name="disc_s1_10" pos="0 0 0.025">
                             <inertial pos="0 0 0" mass="0.00296586" diaginertia="1.32706e-07 1.32706e-07 1.43942e-07"/>
-                            <joint name="s1_j10_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                             <joint name="s1_j10_y" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="0 1 0"/>
+                            <joint name="s1_j10_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                             <joint name="s1_j10_z" stiffness="5.97906" damping="0.298953" pos="0 0 -0.0125"/>
                             <geom name="disc_s1_10_visual" class="visual" size="0.0125 0.0015" type="cylinder" rgba="0.85 0.55 0.2 1"/>
                             <geom name="disc_s1_10_rod" class="visual" size="0.0015 0.0125" quat="0 1 0 0" type="capsule" rgba="0.6 0.6 0.65 1"/>
@@ -760,8 +760,8 @@
                               <site name="disc_s2_1_t3_3_d" size="0.0008" pos="-0.00866025 -0.005 0.0106899" group="4" rgba="0.9 0.9 0.1 1"/>
                               <body name="disc_s2_2" pos="0 0 0.025">
                                 <inertial pos="0 0 0" mass="0.00296586" diaginertia="1.32706e-07 1.32706e-07 1.43942e-07"/>
-                                <joint name="s2_j2_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                                 <joint name="s2_j2_y" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="0 1 0"/>
+                                <joint name="s2_j2_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                                 <joint name="s2_j2_z" stiffness="5.97906" damping="0.298953" pos="0 0 -0.0125"/>
                                 <geom name="disc_s2_2_visual" class="visual" size="0.0125 0.0015" type="cylinder" rgba="0.85 0.55 0.2 1"/>
                                 <geom name="disc_s2_2_rod" class="visual" size="0.0015 0.0125" quat="0 1 0 0" type="capsule" rgba="0.6 0.6 0.65 1"/>
@@ -808,8 +808,8 @@
                                   <site name="disc_s2_3_t3_3_d" size="0.0008" pos="-0.00866025 -0.005 0.0106899" group="4" rgba="0.9 0.9 0.1 1"/>
                                   <body name="disc_s2_4" pos="0 0 0.025">
                                     <inertial pos="0 0 0" mass="0.00296586" diaginertia="1.32706e-07 1.32706e-07 1.43942e-07"/>
-                                    <joint name="s2_j4_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                                     <joint name="s2_j4_y" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="0 1 0"/>
+                                    <joint name="s2_j4_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                                     <joint name="s2_j4_z" stiffness="5.97906" damping="0.298953" pos="0 0 -0.0125"/>
                                     <geom name="disc_s2_4_visual" class="visual" size="0.0125 0.0015" type="cylinder" rgba="0.85 0.55 0.2 1"/>
                                     <geom name="disc_s2_4_rod" class="visual" size="0.0015 0.0125" quat="0 1 0 0" type="capsule" rgba="0.6 0.6 0.65 1"/>
@@ -856,8 +856,8 @@
                                       <site name="disc_s2_5_t3_3_d" size="0.0008" pos="-0.00866025 -0.005 0.0106899" group="4" rgba="0.9 0.9 0.1 1"/>
                                       <body name="disc_s2_6" pos="0 0 0.025">
                                         <inertial pos="0 0 0" mass="0.00296586" diaginertia="1.32706e-07 1.32706e-07 1.43942e-07"/>
-                                        <joint name="s2_j6_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                                         <joint name="s2_j6_y" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="0 1 0"/>
+                                        <joint name="s2_j6_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                                         <joint name="s2_j6_z" stiffness="5.97906" damping="0.298953" pos="0 0 -0.0125"/>
                                         <geom name="disc_s2_6_visual" class="visual" size="0.0125 0.0015" type="cylinder" rgba="0.85 0.55 0.2 1"/>
                                         <geom name="disc_s2_6_rod" class="visual" size="0.0015 0.0125" quat="0 1 0 0" type="capsule" rgba="0.6 0.6 0.65 1"/>
@@ -904,8 +904,8 @@
                                           <site name="disc_s2_7_t3_3_d" size="0.0008" pos="-0.00866025 -0.005 0.0106899" group="4" rgba="0.9 0.9 0.1 1"/>
                                           <body name="disc_s2_8" pos="0 0 0.025">
                                             <inertial pos="0 0 0" mass="0.00296586" diaginertia="1.32706e-07 1.32706e-07 1.43942e-07"/>
-                                            <joint name="s2_j8_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                                             <joint name="s2_j8_y" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="0 1 0"/>
+                                            <joint name="s2_j8_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                                             <joint name="s2_j8_z" stiffness="5.97906" damping="0.298953" pos="0 0 -0.0125"/>
                                             <geom name="disc_s2_8_visual" class="visual" size="0.0125 0.0015" type="cylinder" rgba="0.85 0.55 0.2 1"/>
                                             <geom name="disc_s2_8_rod" class="visual" size="0.0015 0.0125" quat="0 1 0 0" type="capsule" rgba="0.6 0.6 0.65 1"/>
@@ -952,8 +952,8 @@
                                               <site name="disc_s2_9_t3_3_d" size="0.0008" pos="-0.00866025 -0.005 0.0106899" group="4" rgba="0.9 0.9 0.1 1"/>
                                               <body name="disc_s2_10" pos="0 0 0.025">
                                                 <inertial pos="0 0 0" mass="0.00296586" diaginertia="1.32706e-07 1.32706e-07 1.43942e-07"/>
-                                                <joint name="s2_j10_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                                                 <joint name="s2_j10_y" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="0 1 0"/>
+                                                <joint name="s2_j10_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                                                 <joint name="s2_j10_z" stiffness="5.97906" damping="0.298953" pos="0 0 -0.0125"/>
                                                 <geom name="disc_s2_10_visual" class="visual" size="0.0125 0.0015" type="cylinder" rgba="0.85 0.55 0.2 1"/>
                                                 <geom name="disc_s2_10_rod" class="visual" size="0.0015 0.0125" quat="0 1 0 0" type="capsule" rgba="0.6 0.6 0.65 1"/>
@@ -996,8 +996,8 @@
                                                   <site name="disc_s3_1_t3_3_d" size="0.0008" pos="-0.00866025 -0.005 0.0106899" group="4" rgba="0.9 0.9 0.1 1"/>
                                                   <body name="disc_s3_2" pos="0 0 0.025">
                                                     <inertial pos="0 0 0" mass="0.00296586" diaginertia="1.32706e-07 1.32706e-07 1.43942e-07"/>
-                                                    <joint name="s3_j2_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                                                     <joint name="s3_j2_y" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="0 1 0"/>
+                                                    <joint name="s3_j2_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                                                     <joint name="s3_j2_z" stiffness="5.97906" damping="0.298953" pos="0 0 -0.0125"/>
                                                     <geom name="disc_s3_2_visual" class="visual" size="0.0125 0.0015" type="cylinder" rgba="0.85 0.55 0.2 1"/>
                                                     <geom name="disc_s3_2_rod" class="visual" size="0.0015 0.0125" quat="0 1 0 0" type="capsule" rgba="0.6 0.6 0.65 1"/>
@@ -1028,8 +1028,8 @@
                                                       <site name="disc_s3_3_t3_3_d" size="0.0008" pos="-0.00866025 -0.005 0.0106899" group="4" rgba="0.9 0.9 0.1 1"/>
                                                       <body name="disc_s3_4" pos="0 0 0.025">
                                                         <inertial pos="0 0 0" mass="0.00296586" diaginertia="1.32706e-07 1.32706e-07 1.43942e-07"/>
-                                                        <joint name="s3_j4_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                                                         <joint name="s3_j4_y" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="0 1 0"/>
+                                                        <joint name="s3_j4_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                                                         <joint name="s3_j4_z" stiffness="5.97906" damping="0.298953" pos="0 0 -0.0125"/>
                                                         <geom name="disc_s3_4_visual" class="visual" size="0.0125 0.0015" type="cylinder" rgba="0.85 0.55 0.2 1"/>
                                                         <geom name="disc_s3_4_rod" class="visual" size="0.0015 0.0125" quat="0 1 0 0" type="capsule" rgba="0.6 0.6 0.65 1"/>
@@ -1060,8 +1060,8 @@
                                                           <site name="disc_s3_5_t3_3_d" size="0.0008" pos="-0.00866025 -0.005 0.0106899" group="4" rgba="0.9 0.9 0.1 1"/>
                                                           <body name="disc_s3_6" pos="0 0 0.025">
                                                             <inertial pos="0 0 0" mass="0.00296586" diaginertia="1.32706e-07 1.32706e-07 1.43942e-07"/>
-                                                            <joint name="s3_j6_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                                                             <joint name="s3_j6_y" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="0 1 0"/>
+                                                            <joint name="s3_j6_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                                                             <joint name="s3_j6_z" stiffness="5.97906" damping="0.298953" pos="0 0 -0.0125"/>
                                                             <geom name="disc_s3_6_visual" class="visual" size="0.0125 0.0015" type="cylinder" rgba="0.85 0.55 0.2 1"/>
                                                             <geom name="disc_s3_6_rod" class="visual" size="0.0015 0.0125" quat="0 1 0 0" type="capsule" rgba="0.6 0.6 0.65 1"/>
@@ -1092,8 +1092,8 @@
                                                               <site name="disc_s3_7_t3_3_d" size="0.0008" pos="-0.00866025 -0.005 0.0106899" group="4" rgba="0.9 0.9 0.1 1"/>
                                                               <body name="disc_s3_8" pos="0 0 0.025">
                                                                 <inertial pos="0 0 0" mass="0.00296586" diaginertia="1.32706e-07 1.32706e-07 1.43942e-07"/>
-                                                                <joint name="s3_j8_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                                                                 <joint name="s3_j8_y" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="0 1 0"/>
+                                                                <joint name="s3_j8_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                                                                 <joint name="s3_j8_z" stiffness="5.97906" damping="0.298953" pos="0 0 -0.0125"/>
                                                                 <geom name="disc_s3_8_visual" class="visual" size="0.0125 0.0015" type="cylinder" rgba="0.85 0.55 0.2 1"/>
                                                                 <geom name="disc_s3_8_rod" class="visual" size="0.0015 0.0125" quat="0 1 0 0" type="capsule" rgba="0.6 0.6 0.65 1"/>
@@ -1124,8 +1124,8 @@
                                                                   <site name="disc_s3_9_t3_3_d" size="0.0008" pos="-0.00866025 -0.005 0.0106899" group="4" rgba="0.9 0.9 0.1 1"/>
                                                                   <body name="disc_s3_10" pos="0 0 0.025">
                                                                     <inertial pos="0 0 -0.00148663" mass="0.00239596" diaginertia="9.74075e-08 9.74075e-08 1.43301e-07"/>
-                                                                    <joint name="s3_j10_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                                                                     <joint name="s3_j10_y" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="0 1 0"/>
+                                                                    <joint name="s3_j10_x" stiffness="7.95216" damping="0.397608" pos="0 0 -0.0125" axis="1 0 0"/>
                                                                     <joint name="s3_j10_z" stiffness="5.97906" damping="0.298953" pos="0 0 -0.0125"/>
                                                                     <geom name="disc_s3_10_visual" class="visual" size="0.0125 0.0015" type="cylinder" rgba="0.85 0.55 0.2 1"/>
                                                                     <geom name="disc_s3_10_rod" class="visual" size="0.0015 0.00625" pos="0 0 -0.00625" quat="0 1 0 0" type="capsule" rgba="0.6 0.6 0.65 1"/>

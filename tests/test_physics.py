@@ -243,3 +243,25 @@ def test_settle_flags_a_bend_past_the_free_span_closure() -> None:
     with pytest.warns(SettleWarning, match="free span"):
         res = settle(design, tensions=ten, gravity=False)
     assert not res.converged
+
+
+def test_an_oblique_pure_bend_does_not_twist_the_arm() -> None:
+    """Two tendons 90 deg apart pull equally: a pure moment bends the rod in the 45 deg plane.
+
+    A rod under a pure bending moment does not twist, so the tip frame is the base frame turned
+    about an axis in its cross-section plane (zero twist in the swing-twist decomposition). Two
+    bending hinges in one order would twist it by about N delta^2 / 4 (0.7 deg here).
+    """
+    ten = np.zeros((1, 4))
+    ten[0, 0] = ten[0, 1] = 40.0
+    res = settle(ONE_SEGMENT, tensions=ten, gravity=False)
+    assert res.converged
+    _, _, z, w = Rotation.from_matrix(res.tip_rotation).as_quat()
+    twist = 2.0 * math.atan2(z, w)
+    bend = math.acos(np.clip(res.tip_rotation[2, 2], -1.0, 1.0))
+    assert bend > math.radians(30.0)
+    assert abs(math.degrees(twist)) < 0.05
+    # The bend lies in the plane between the two tendons.
+    assert math.atan2(res.tip_position[1], res.tip_position[0]) == pytest.approx(
+        math.pi / 4, abs=1e-3
+    )

@@ -9,8 +9,10 @@ discs there are m = ``links_per_vertebra`` rigid links of length Delta_i = h_i /
 whose origin is its centre (a disc centre or, for m > 1, an intermediate ``link`` body). Joints sit
 midway between body centres, at u = U_{i-1} + (j - 1/2) Delta_i (j = 1..N m), so the first and last
 links of the chain are half-links. Every joint is two bending hinges about the child body's local x
-and y axes and (``torsion=True``) one twist hinge about its z axis, applied in that order
-(intrinsic x-y-z), with the beam-theory stiffness EI / Delta_i (bending) and GJ / Delta_i (twist).
+and y axes and (``torsion=True``) one twist hinge about its z axis, applied intrinsically x-y-z at
+odd joints and y-x-z at even ones (so the small twist two bending hinges make cancels pairwise,
+see :func:`hinge_order`), with the beam-theory stiffness EI / Delta_i (bending) and GJ / Delta_i
+(twist).
 
 Names (all predictable from the design):
 
@@ -409,7 +411,7 @@ def build_arm(
             last = i == n and j == per
             name = f"disc_s{i}_{v}" if is_disc else f"link_s{i}_{j}"
             body = parent_body.add_body(name=name, pos=[0.0, 0.0, d_i])
-            for axis_name, axis in axes:
+            for axis_name, axis in _joint_axes(axes, (i - 1) * per + j):
                 stiff = k_twist if axis_name == "z" else k_bend
                 body.add_joint(
                     name=f"s{i}_j{j}_{axis_name}",
@@ -649,6 +651,25 @@ def arm_spec(
     return spec
 
 
+def hinge_order(joint_index: int) -> str:
+    """Intrinsic order of the bending hinges of the chain's joint ``joint_index`` (1-based).
+
+    The twist spring acts on the third (z) hinge angle, but two bending hinges in a row twist the
+    frame by about a b / 2 (x then y) or -a b / 2 (y then x); with one order everywhere an oblique
+    bend would twist the chain by that much at every joint (4.7 mm at the tip for the first paper
+    target). Alternating the order from joint to joint cancels it pairwise.
+    """
+    return "XYZ" if joint_index % 2 else "YXZ"
+
+
+def _joint_axes(
+    axes: list[tuple[str, list[float]]], joint_index: int
+) -> list[tuple[str, list[float]]]:
+    if hinge_order(joint_index) == "XYZ":
+        return axes
+    return [axes[1], axes[0], *axes[2:]]
+
+
 def joint_qpos_for_config(
     model: mujoco.MjModel, design: ArmDesign, config: np.ndarray, torsion: bool = True
 ) -> dict[str, float]:
@@ -656,8 +677,9 @@ def joint_qpos_for_config(
 
     Every joint of segment i turns by theta_i / (N m) in plane phi_i, twist-free (a rotation
     ``Rz(phi) Ry(delta) Rz(-phi)``), the configuration :func:`softsim.kinematics.vertebra_frames`
-    assumes. That rotation is split into the intrinsic x-y-z hinge angles; without torsion the
-    z angle is dropped (the discs then twist slightly). Returns ``{joint name: angle}``.
+    assumes. That rotation is split into the joint's intrinsic hinge angles (:func:`hinge_order`);
+    without torsion the z angle is dropped (the discs then twist slightly). Returns
+    ``{joint name: angle}``.
     """
     from scipy.spatial.transform import Rotation
 
@@ -671,8 +693,11 @@ def joint_qpos_for_config(
         theta, phi = q[i - 1]
         delta = theta / per
         axis = np.array([-math.sin(phi), math.cos(phi), 0.0])
-        ax, ay, az = Rotation.from_rotvec(axis * delta).as_euler("XYZ")
+        turn = Rotation.from_rotvec(axis * delta)
         for j in range(1, per + 1):
+            order = hinge_order((i - 1) * per + j)
+            angles = dict(zip(order.lower(), turn.as_euler(order), strict=True))
+            ax, ay, az = angles["x"], angles["y"], angles["z"]
             out[f"s{i}_j{j}_x"] = float(ax)
             out[f"s{i}_j{j}_y"] = float(ay)
             if torsion:
