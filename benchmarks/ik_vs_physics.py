@@ -56,6 +56,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from _common import cpu_name  # noqa: E402
+
 from softsim import ik  # noqa: E402
 from softsim.design import ArmDesign  # noqa: E402
 from softsim.errors import SoftsimError  # noqa: E402
@@ -314,19 +316,6 @@ def run_all(
 
 # ----------------------------------------------------------------------------------------------
 # summary, plots, files
-
-
-def cpu_name() -> str:
-    """The CPU model from /proc/cpuinfo (platform.processor() elsewhere) and the core count."""
-    name = platform.processor() or "unknown CPU"
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                name = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return f"{name}, {os.cpu_count()} cores"
 
 
 def _select(rows: list[dict[str, Any]], controller: str, gravity: float) -> list[dict[str, Any]]:

@@ -40,6 +40,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from _common import cpu_name  # noqa: E402
+
 from softsim import ik  # noqa: E402
 from softsim import sweep as sw  # noqa: E402
 from softsim.design import ArmDesign  # noqa: E402
@@ -74,19 +76,6 @@ SPEC_ARC = {
     "w_step": 0.031,
     "end_deg": ((32.433, 90.0), (47.437, 90.0), (55.190, 90.0)),
 }
-
-
-def cpu_name() -> str:
-    """The CPU model from /proc/cpuinfo (platform.processor() elsewhere) and the core count."""
-    name = platform.processor() or "unknown CPU"
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                name = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return f"{name}, {os.cpu_count()} cores"
 
 
 def _deg(config: np.ndarray) -> str:

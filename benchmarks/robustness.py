@@ -24,6 +24,8 @@ from typing import Any
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from _common import cpu_name  # noqa: E402
+
 from softsim import sweep as sw  # noqa: E402
 
 SWEEP_FILE = ROOT / "scenarios" / "sweeps" / "robustness.toml"
@@ -34,19 +36,6 @@ LABELS = {
     "perturb.tip_payload": ("tip payload", lambda v: f"{v * 1e3:g} g"),
     "perturb.sensor_noise": ("sensor noise", lambda v: f"sigma {v * 1e3:g} mm"),
 }
-
-
-def cpu_name() -> str:
-    """The CPU model from /proc/cpuinfo (platform.processor() elsewhere) and the core count."""
-    name = platform.processor() or "unknown CPU"
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                name = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return f"{name}, {os.cpu_count()} cores"
 
 
 def perturbation_of(row: sw.Row) -> tuple[str, Any]:
