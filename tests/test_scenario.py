@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import textwrap
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from softsim import scenario
@@ -265,3 +267,29 @@ def test_replace_revalidates(tmp_path: Path) -> None:
     assert short.run["duration"] == 1.0
     with pytest.raises(ScenarioError, match="move_time"):
         sc.replace(plan={"move_time": -2})
+
+
+def test_shipped_scenarios_survive_the_trajectory_metadata() -> None:
+    """A trajectory stores its scenario as JSON; the renderer rebuilds the scene from it."""
+    import json
+
+    from softsim.trajectory import _json_default
+
+    for f in scenario.shipped():
+        sc = scenario.load(f)
+        text = json.dumps(sc.to_dict(), sort_keys=True, default=_json_default)
+        again = scenario.from_dict(json.loads(text), source=f"{f.name} via JSON")
+        assert again.arm == sc.arm
+        assert again.to_dict() == scenario.from_dict(sc.to_dict()).to_dict()
+        if sc.environment is None:
+            assert again.environment is None
+            continue
+        for field in dataclasses.fields(sc.environment):
+            mine = getattr(sc.environment, field.name)
+            theirs = getattr(again.environment, field.name)
+            if field.name == "pipe" and mine is not None:
+                u = np.linspace(0.0, mine.length, 50)
+                assert theirs.length == pytest.approx(mine.length, abs=1e-12)
+                np.testing.assert_allclose(theirs.points(u), mine.points(u), atol=1e-12)
+            else:
+                assert theirs == mine, field.name
