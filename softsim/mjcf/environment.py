@@ -379,7 +379,15 @@ def pipe_mesh(env: EnvironmentDesign, around: int = 24, step: float = 0.008) -> 
     return _oriented(trimesh.Trimesh(vertices=verts, faces=np.asarray(faces), process=False))
 
 
-def _add_mesh(spec: mujoco.MjSpec, name: str, mesh: trimesh.Trimesh) -> None:
+def _add_visual_mesh(
+    spec: mujoco.MjSpec,
+    body: mujoco.MjsBody,
+    visual: mujoco.MjsDefault,
+    name: str,
+    mesh: trimesh.Trimesh,
+    rgba: list[float],
+) -> None:
+    """Add ``mesh`` to the spec (replacing one of that name), shown on ``body`` as visual only."""
     old = spec.mesh(name)
     if old is not None:
         spec.delete(old)
@@ -387,6 +395,9 @@ def _add_mesh(spec: mujoco.MjSpec, name: str, mesh: trimesh.Trimesh) -> None:
         name=name,
         uservert=np.asarray(mesh.vertices, dtype=np.float32).reshape(-1).tolist(),
         userface=np.asarray(mesh.faces, dtype=np.int32).reshape(-1).tolist(),
+    )
+    body.add_geom(
+        visual, name=f"{name}_visual", type=mujoco.mjtGeom.mjGEOM_MESH, meshname=name, rgba=rgba
     )
 
 
@@ -451,14 +462,7 @@ def build_environment(
             fr,
             wall_rgba,
         )
-    _add_mesh(spec, "nesf_wall", wall_mesh(env))
-    wall.add_geom(
-        visual,
-        name="nesf_wall_visual",
-        type=mujoco.mjtGeom.mjGEOM_MESH,
-        meshname="nesf_wall",
-        rgba=[0.7, 0.7, 0.75, 1.0],
-    )
+    _add_visual_mesh(spec, wall, visual, "nesf_wall", wall_mesh(env), [0.7, 0.7, 0.75, 1.0])
 
     if env.enclosure_walls:
         box = root.add_body(name="nesf_enclosure")
@@ -537,14 +541,7 @@ def build_environment(
                     fr,
                     [0.5, 0.6, 0.7, 0.5],
                 )
-        _add_mesh(spec, "nesf_pipe", pipe_mesh(env))
-        pipe.add_geom(
-            visual,
-            name="nesf_pipe_visual",
-            type=mujoco.mjtGeom.mjGEOM_MESH,
-            meshname="nesf_pipe",
-            rgba=[0.55, 0.75, 0.9, 0.35],
-        )
+        _add_visual_mesh(spec, pipe, visual, "nesf_pipe", pipe_mesh(env), [0.55, 0.75, 0.9, 0.35])
 
     if env.obstacles:
         obs = root.add_body(name="nesf_obstacles")

@@ -116,18 +116,29 @@ class OverlayDrawer:
         """Connect consecutive points with GL lines ``width_px`` wide in the colour of ``kind``
         (or ``rgba``, float32); returns geoms added."""
         rgba = self._rgba[kind] if rgba is None else rgba
+        return self._connectors(scene, points, mujoco.mjtGeom.mjGEOM_LINE, width_px, rgba, 1.0)
+
+    def _connectors(
+        self,
+        scene: mujoco.MjvScene,
+        points: np.ndarray,
+        kind: mujoco.mjtGeom,
+        width: float,
+        rgba: np.ndarray,
+        emission: float | None,
+    ) -> int:
+        """One ``kind`` geom of ``width`` between each pair of consecutive points; geoms added."""
         added = 0
         for k in range(len(points) - 1):
             geom = self._next(scene)
             if geom is None:
                 break
-            mujoco.mjv_initGeom(
-                geom, mujoco.mjtGeom.mjGEOM_LINE, self._size, self._zero3, self._eye, rgba
-            )
+            mujoco.mjv_initGeom(geom, kind, self._size, self._zero3, self._eye, rgba)
             self._a[:] = points[k]
             self._b[:] = points[k + 1]
-            mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_LINE, width_px, self._a, self._b)
-            geom.emission = 1.0
+            mujoco.mjv_connector(geom, kind, width, self._a, self._b)
+            if emission is not None:
+                geom.emission = emission
             scene.ngeom += 1
             added += 1
         return added
@@ -155,17 +166,4 @@ class OverlayDrawer:
         """A tube of ``radius`` (m) along consecutive points (the ghost body): cylinders, which
         meet without the doubled transparency overlapping capsule caps would show; geoms added."""
         rgba = self._rgba[kind]
-        added = 0
-        for k in range(len(points) - 1):
-            geom = self._next(scene)
-            if geom is None:
-                break
-            mujoco.mjv_initGeom(
-                geom, mujoco.mjtGeom.mjGEOM_CYLINDER, self._size, self._zero3, self._eye, rgba
-            )
-            self._a[:] = points[k]
-            self._b[:] = points[k + 1]
-            mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_CYLINDER, radius, self._a, self._b)
-            scene.ngeom += 1
-            added += 1
-        return added
+        return self._connectors(scene, points, mujoco.mjtGeom.mjGEOM_CYLINDER, radius, rgba, None)
