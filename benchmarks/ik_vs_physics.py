@@ -47,7 +47,7 @@ import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 os.environ.setdefault("MPLBACKEND", "Agg")
 
@@ -69,6 +69,14 @@ from softsim.scenario import load  # noqa: E402
 from softsim.sim import run  # noqa: E402
 from softsim.sim.backends import require_backend  # noqa: E402
 from softsim.sim.batch import run_batch, unbatchable  # noqa: E402
+from softsim.sim.scene import Scene  # noqa: E402
+from softsim.trajectory import Trajectory  # noqa: E402
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+    from softsim.control.protocol import ControllerProtocol
+    from softsim.scenario import Scenario
 
 CONTROLLERS = ("open_loop", "compensated", "closed_loop")
 PAPER_TARGETS = ((0.4, 0.3, 0.4), (0.4, 0.3, 0.3), (0.4, 0.3, 0.2))
@@ -160,13 +168,13 @@ control rate, gains, pre-roll, placement), with the targets and timing of this b
 
 
 @functools.lru_cache(maxsize=8)
-def base_scenario(placement: str | None = None) -> Any:
+def base_scenario(placement: str | None = None) -> Scenario:
     """The base scenario, with another placement if asked."""
     base = load(BASE_SCENARIO)
     return base if placement is None else base.replace(physics={"placement": placement})
 
 
-def arm_scene(placement: str, gravity: float) -> Any:
+def arm_scene(placement: str, gravity: float) -> Scene:
     """The base scenario's scene with its gravity set: the arm alone (no NESF, no slide).
 
     The floor stays in the model but collides with nothing: the upright arm's base is only
@@ -185,7 +193,7 @@ def arm_scene(placement: str, gravity: float) -> Any:
     return _SCENES[key]
 
 
-def controller(name: str, placement: str, sensing: str = "shape") -> Any:
+def controller(name: str, placement: str, sensing: str = "shape") -> ControllerProtocol:
     """A controller with the base scenario's gains and rate; the closed loop with ``sensing``."""
     scenario = base_scenario(placement)
     if sensing != scenario.control.sensing:
@@ -203,7 +211,7 @@ def variants(sensing: tuple[str, ...]) -> list[tuple[str, str, str]]:
     return out
 
 
-def _settled_shape(traj: Any) -> tuple[float, float]:
+def _settled_shape(traj: Trajectory) -> tuple[float, float]:
     """Max and arc-length RMS distance of the final backbone from the planned one (m)."""
     d = np.linalg.norm(traj.backbone[-1] - traj.backbone_planned[-1], axis=-1)
     w = arclength_weights(traj.backbone_arclength)
@@ -231,7 +239,13 @@ def run_target(job: dict[str, Any]) -> list[dict[str, Any]]:
 
 
 def result_row(
-    traj: Any, index: int, label: str, mode: str, gravity: float, design: ArmDesign, wall: float
+    traj: Trajectory,
+    index: int,
+    label: str,
+    mode: str,
+    gravity: float,
+    design: ArmDesign,
+    wall: float,
 ) -> dict[str, Any]:
     """One target's result under one controller and gravity setting."""
     e = traj.tip_error
@@ -487,7 +501,7 @@ def _atomic(path: Path, data: bytes) -> None:
     write_bytes(path, data)
 
 
-def _save_fig(fig: Any, path: Path) -> None:
+def _save_fig(fig: Figure, path: Path) -> None:
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=110)
     _atomic(path, buf.getvalue())

@@ -26,7 +26,7 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("MUJOCO_GL", "egl")
@@ -39,6 +39,9 @@ from envs import runner_rtf, single_speed, vector_speed
 
 import softsim.envs  # noqa: F401  (registers the ids)
 from softsim.atomic import write_text
+
+if TYPE_CHECKING:
+    from stable_baselines3.common.base_class import BaseAlgorithm
 
 OUT = Path(__file__).parent / "results" / "learning.md"
 RUNS = {
@@ -97,7 +100,7 @@ def make(env_id: str, kwargs: dict[str, Any]) -> gymnasium.Env:
     return gymnasium.wrappers.FlattenObservation(gymnasium.make(env_id, **kwargs))
 
 
-def evaluate(model: Any, env: gymnasium.Env, episodes: int) -> tuple[float, float, float]:
+def evaluate(model: BaseAlgorithm, env: gymnasium.Env, episodes: int) -> tuple[float, float, float]:
     """Success rate, mean return and mean final goal distance (mm) of the deterministic policy
     over seeded episodes."""
     ok, returns, dist = 0, [], []

@@ -46,6 +46,7 @@ from softsim import ik  # noqa: E402
 from softsim import sweep as sw  # noqa: E402
 from softsim.atomic import write_text  # noqa: E402
 from softsim.design import ArmDesign  # noqa: E402
+from softsim.trajectory import Trajectory  # noqa: E402
 
 PAPER_TIME_S = 6.028
 """The paper's average computation time per IK solution (MATLAB, Intel Core i7-8700 @ 3.20 GHz)."""
@@ -191,7 +192,7 @@ def targets_section(design: ArmDesign, repeats: int) -> tuple[list[str], float]:
     return lines, speedup
 
 
-def _traj_row(name: str, traj: Any) -> str:
+def _traj_row(name: str, traj: Trajectory) -> str:
     return (
         f"| softsim | {float(np.max(traj.tip_error)):.1e} | "
         f"{float(np.mean(traj.solve_time_s)) * 1e3:.3f} / "

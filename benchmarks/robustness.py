@@ -51,7 +51,7 @@ def perturbation_of(row: sw.Row) -> tuple[str, Any]:
     return keys[0], row.variant.params[keys[0]]
 
 
-def _f(value: Any, digits: int = 3) -> str:
+def _f(value: float | None, digits: int = 3) -> str:
     return "-" if value is None else f"{value:.{digits}f}"
 
 

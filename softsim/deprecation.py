@@ -9,14 +9,15 @@ from __future__ import annotations
 import importlib
 import warnings
 from collections.abc import Callable, Mapping
-from typing import Any
 
 
-def aliases(module: str, old: Mapping[str, tuple[Callable[[], Any], str]]) -> Callable[[str], Any]:
+def aliases(
+    module: str, old: Mapping[str, tuple[Callable[[], object], str]]
+) -> Callable[[str], object]:
     """A module ``__getattr__`` that returns ``old[name][0]()`` with a :class:`DeprecationWarning`
     saying ``old[name][1]`` (the new name and why); any other name is an ``AttributeError``."""
 
-    def module_getattr(name: str) -> Any:
+    def module_getattr(name: str) -> object:
         if name not in old:
             raise AttributeError(f"module {module!r} has no attribute {name!r}")
         get, why = old[name]
@@ -26,11 +27,11 @@ def aliases(module: str, old: Mapping[str, tuple[Callable[[], Any], str]]) -> Ca
     return module_getattr
 
 
-def moved(module: str, new: str) -> Callable[[str], Any]:
+def moved(module: str, new: str) -> Callable[[str], object]:
     """A module ``__getattr__`` for a module that moved to ``new``: every name is looked up there,
     with a :class:`DeprecationWarning` naming the new module."""
 
-    def module_getattr(name: str) -> Any:
+    def module_getattr(name: str) -> object:
         target = importlib.import_module(new)
         if not hasattr(target, name) or name.startswith("__"):
             raise AttributeError(f"module {module!r} has no attribute {name!r}")

@@ -363,7 +363,7 @@ def from_ik_trajectory(
 
 
 def extended_path_points(
-    path: Any, before: float, after: float = 0.05, density: float = 4000.0
+    path: Path, before: float, after: float = 0.05, density: float = 4000.0
 ) -> np.ndarray:
     """Dense polyline of a traction path, extended along the axis before E and straight after."""
     length = float(path.length)

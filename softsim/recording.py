@@ -25,7 +25,6 @@ import math
 import re
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
@@ -101,7 +100,9 @@ class ColumnMap:
                 f"tendon ({len(rows)} rows of {len(rows[0])}), each in (0.1, 10), got {self.gain!r}"
             )
         if gains.size == 1:
-            gain: Any = float(gains.reshape(-1)[0])
+            gain: float | tuple[float, ...] | tuple[tuple[float, ...], ...] = float(
+                gains.reshape(-1)[0]
+            )
         elif gains.ndim == 1:
             gain = tuple(float(g) for g in gains)
         else:

@@ -26,7 +26,7 @@ import traceback
 from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any, Generic, TypeVar
+from typing import Generic, TypeVar
 
 from softsim.errors import InputError
 
@@ -80,7 +80,7 @@ def load_object(
     error: type[PluginError] = PluginError,
     passes: tuple[type[BaseException], ...] = (),
     who: str = "user code",
-) -> Any:
+) -> object:
     """The object an import path ``package.module:Class`` names.
 
     ``search``: folders to look in first (e.g. the scenario file's); ``label``
@@ -105,7 +105,7 @@ def load_object(
                     f"{', '.join(search) or 'no other folder'})"
                 ) from None
         doing = f"reading {attr} from module {module_name}"
-        obj: Any = module
+        obj: object = module
         for part in attr.split("."):
             if not hasattr(obj, part):
                 raise error(f"{label} {path}: module {module_name} has no {attr!r}")

@@ -116,7 +116,7 @@ class Report(Mapping[str, Any]):
             out["expectations"] = list(out["expectations"])
         return out
 
-    def __getitem__(self, key: str) -> Any:
+    def __getitem__(self, key: str) -> Any:  # noqa: ANN401 (the fields' types differ, as a JSON object's)
         if key not in _KEY_SET:
             raise KeyError(key)
         value = getattr(self, key)

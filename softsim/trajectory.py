@@ -62,6 +62,7 @@ import json
 import os
 import zipfile
 import zlib
+from collections.abc import Sequence
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
@@ -109,7 +110,7 @@ def _empty(*shape: int) -> np.ndarray:
     return np.zeros(shape)
 
 
-def _names(values: Any) -> np.ndarray:
+def _names(values: Sequence[str] | np.ndarray) -> np.ndarray:
     return np.asarray(list(values), dtype=str) if len(values) else np.zeros(0, dtype="<U1")
 
 
@@ -233,7 +234,7 @@ class Trajectory:
         return p @ self.world_from_hole[:3, :3].T + self.world_from_hole[:3, 3]
 
 
-def _json_default(value: Any) -> Any:
+def _json_default(value: object) -> object:
     if isinstance(value, np.ndarray):
         return value.tolist()
     if isinstance(value, np.generic):

@@ -21,6 +21,7 @@ from softsim import control, kinematics, scenario
 from softsim.design import ArmDesign
 from softsim.pipeline import build_scene, run_scenario
 from softsim.sim import settle
+from softsim.trajectory import Trajectory
 
 ONE_TARGET = {
     "plan": {"targets": [[0.4, 0.3, 0.4]], "move_time": 1.2, "settle_time": 1.0},
@@ -89,7 +90,7 @@ def test_horizontal_crossing_meets_its_marks(horizontal_crossing) -> None:
     assert rep["passed"], [e for e in rep["expectations"] if not e["ok"]]
 
 
-def final_body_deviation(traj: Any) -> float:
+def final_body_deviation(traj: Trajectory) -> float:
     """Largest distance (m) of the simulated backbone from the planned one at the run's end."""
     return float(np.linalg.norm(traj.backbone[-1] - traj.backbone_planned[-1], axis=1).max())
 

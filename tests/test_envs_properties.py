@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 import warnings
-from typing import Any
+from collections.abc import Callable
 
 import numpy as np
 import pytest
@@ -48,7 +48,7 @@ KWARGS = {
 }
 
 
-def _quiet(call: Any) -> Any:
+def _quiet(call: Callable[[], object]) -> object:
     """Run ``call``; it may raise a one-line InputError, nothing else, and warn about nothing."""
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -106,7 +106,7 @@ OPTIONS = st.one_of(
     suppress_health_check=[HealthCheck.too_slow],
 )
 @given(options=OPTIONS, seed=st.one_of(st.none(), st.integers(-5, 2**40), st.just(1.5)))
-def test_any_reset_options_give_an_episode_or_one_line(options: Any, seed: Any) -> None:
+def test_any_reset_options_give_an_episode_or_one_line(options: object, seed: object) -> None:
     env = _env()
     out = _quiet(lambda: env.reset(seed=seed, options=options))
     if not isinstance(out, InputError):
@@ -124,7 +124,7 @@ ACTIONS = st.one_of(
 
 @settings(max_examples=60, deadline=None, derandomize=True)
 @given(action=ACTIONS)
-def test_any_action_gives_a_step_or_one_line(action: Any) -> None:
+def test_any_action_gives_a_step_or_one_line(action: object) -> None:
     env = _env()
     if env._done:
         env.reset(seed=1)

@@ -123,7 +123,7 @@ SCENARIOS = st.fixed_dictionaries(
 )
 
 
-def toml_value(value: Any) -> str:
+def toml_value(value: object) -> str:
     """A TOML value (inline tables and arrays) from plain Python values."""
     if isinstance(value, bool):
         return "true" if value else "false"

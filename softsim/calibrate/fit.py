@@ -260,7 +260,9 @@ class _Setting:
         self.ctrl = self.solver.rest[None, :] + changes
         self.sliding = rec.sliding(changes)
 
-    def residual(self, i: int, q: np.ndarray, jacobian: bool = False) -> tuple[Any, Any]:
+    def residual(
+        self, i: int, q: np.ndarray, jacobian: bool = False
+    ) -> tuple[np.ndarray, np.ndarray | None]:
         st = self.solver.statics
         st.ctrl = self.ctrl[i]
         st.sliding = self.sliding[i]

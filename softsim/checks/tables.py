@@ -164,11 +164,11 @@ def vectors(size: int, unit: str = "m") -> Checker:
 
 def key(
     check: Checker,
-    default: Any = MISSING,
+    default: object = MISSING,
     *,
     angle: bool = False,
     expected: str = "",
-) -> Any:
+) -> Any:  # noqa: ANN401 (a dataclass field stands for a value of its field's type)
     """A dataclass field that is a key of a scenario table.
 
     No ``default`` makes the key required (``expected`` then says what a missing key should have
@@ -251,8 +251,8 @@ def _optional_int(cls: type, name: str) -> bool:
 
 
 def _to_field_value(
-    where: Where, key_name: str, value: object, default: Any, integral: bool = False
-) -> Any:
+    where: Where, key_name: str, value: object, default: object, integral: bool = False
+) -> object:
     """Convert a TOML value to the type of the field's default (numbers, lists, nested lists);
     ``integral``: a field without a default value that takes an integer."""
     if integral and default is None:
@@ -278,7 +278,7 @@ def _to_field_value(
     raise where.error(key_name, value, "a field that a scenario file can set (this one cannot)")
 
 
-def _scale_deg(value: object) -> Any:
+def _scale_deg(value: object) -> float | tuple[object, ...]:
     if isinstance(value, tuple):
         return tuple(_scale_deg(v) for v in value)
     return math.radians(value)
@@ -335,7 +335,7 @@ def construct(where: Where, cls: type[T], kwargs: dict[str, Any]) -> T:
         raise ScenarioError(f"{where.file}: [{where.table}] {exc}") from None
 
 
-def plain(value: object) -> Any:
+def plain(value: object) -> object:
     """Dataclass / tuple values as JSON-able dicts and lists (None fields left out: TOML has no
     null, and an absent key means the default)."""
     if dataclasses.is_dataclass(value) and not isinstance(value, type):

@@ -20,12 +20,15 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
 from softsim.control.controllers import Command, Controller, Measurement
 from softsim.errors import InputError
+
+if TYPE_CHECKING:
+    from softsim.control.protocol import ControllerProtocol
 
 
 @dataclass
@@ -94,7 +97,7 @@ class Batched(Protocol):
         ...
 
 
-def _common(controllers: Sequence[Any]) -> tuple[str, float, bool]:
+def _common(controllers: Sequence[ControllerProtocol]) -> tuple[str, float, bool]:
     """Name, rate and ``needs_measurement`` every world shares (refused where they differ)."""
     if not controllers:
         raise InputError("batch: expected at least one controller")
@@ -113,7 +116,7 @@ class LoopBatch:
 
     full_measurement = True
 
-    def __init__(self, controllers: Sequence[Any]) -> None:
+    def __init__(self, controllers: Sequence[ControllerProtocol]) -> None:
         self.name, self.rate, self.needs_measurement = _common(controllers)
         self.controllers = list(controllers)
 
@@ -232,7 +235,7 @@ class PlanBatch:
         return BatchCommand(slide, ctrl, self._dl_rate[rows, i], slide_rate)
 
 
-def batch_for(controllers: Sequence[Any]) -> Batched:
+def batch_for(controllers: Sequence[ControllerProtocol]) -> Batched:
     """The :class:`Batched` for N prepared controllers (module docstring)."""
     _common(controllers)
     kinds = {type(c) for c in controllers}

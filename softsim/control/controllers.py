@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
@@ -212,7 +211,7 @@ SHIPPED: Registry[Controller] = Registry("controller", "softsim.control.shipped"
 SHIPPED.base = Controller
 
 
-def __getattr__(name: str) -> Any:
+def __getattr__(name: str) -> tuple[str, ...] | dict[str, type[Controller]]:
     """``CONTROLLERS`` (the shipped names, in order) and ``CONTROLLER_CLASSES`` (name -> class),
     read from :data:`SHIPPED` when first asked (its modules import this one)."""
     if name == "CONTROLLERS":

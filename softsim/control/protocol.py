@@ -43,7 +43,7 @@ import signal
 import threading
 import time
 import traceback
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from contextlib import contextmanager
 from pathlib import Path
 from types import FrameType
@@ -134,7 +134,7 @@ class ControllerProtocol(Protocol):
         optional planned rates the runner ramps them at over the tick."""
 
 
-def load_class(path: str, search: Iterable[str | Path] = ()) -> Any:
+def load_class(path: str, search: Iterable[str | Path] = ()) -> object:
     """The object an import path ``package.module:Class`` names (``search``: folders to look in
     first, e.g. the scenario file's; :func:`softsim.registry.load_object`)."""
     if not is_import_path(path):
@@ -157,7 +157,7 @@ def load_class(path: str, search: Iterable[str | Path] = ()) -> Any:
     return obj
 
 
-def check_controller(controller: Any, label: str) -> None:
+def check_controller(controller: object, label: str) -> None:
     """Raise :class:`ControllerError` unless ``controller`` has what the protocol asks."""
     for method in ("prepare", "command"):
         if not callable(getattr(controller, method, None)):
@@ -224,7 +224,7 @@ class CheckedController:
 
     def __init__(
         self,
-        inner: Any,
+        inner: ControllerProtocol,
         label: str,
         gains: Gains | None = None,
         timeout: float = COMMAND_TIMEOUT,
@@ -362,7 +362,11 @@ def _check_kind(name: str, key: str, value: object, p: inspect.Parameter) -> Non
 
 
 def _arguments(
-    name: str, factory: Any, params: dict[str, Any], gains: Gains | None, rate: float
+    name: str,
+    factory: Callable[..., object],
+    params: dict[str, Any],
+    gains: Gains | None,
+    rate: float,
 ) -> dict[str, Any]:
     """Keyword arguments for a user's controller: a copy of ``params``, plus ``rate`` and
     ``gains`` where its signature takes them and ``params`` does not set them; each value of

@@ -138,7 +138,7 @@ class Scaled:
     high: np.ndarray
 
 
-def shown(value: Any) -> str:
+def shown(value: object) -> str:
     """A value for a one-line error: arrays on one line, shortened; anything else by repr."""
     if isinstance(value, np.ndarray | list | tuple):
         try:
@@ -360,7 +360,7 @@ class SoftsimEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
         self._state_kind = int(mujoco.mjtState.mjSTATE_INTEGRATION)
         self._start_state, self._start_command = self._settle(plan)
         self._renderer: FrameRenderer | None = None
-        self._viewer: Any = None
+        self._viewer: mujoco.viewer.Handle | None = None
         self._threads: set[threading.Thread] = set()
         self._frame_clock = 0.0
         self.recorder: EpisodeRecorder | None = None
@@ -431,7 +431,9 @@ class SoftsimEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
         reach_lo = np.array([-1.0, -1.0, (s_lo - 2.0 * length) / length]) - MARGIN
         reach_hi = np.array([1.0, 1.0, s_hi / length]) + MARGIN
 
-        def box(scale: float | np.ndarray, low: Any, high: Any, size: int) -> Scaled:
+        def box(
+            scale: float | np.ndarray, low: float | np.ndarray, high: float | np.ndarray, size: int
+        ) -> Scaled:
             return Scaled(
                 np.broadcast_to(np.asarray(scale, float), (size,)).copy(),
                 np.broadcast_to(np.asarray(low, float), (size,)).copy(),
@@ -550,7 +552,7 @@ class SoftsimEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
         return np.clip(change, -1.0, 1.0).astype(np.float32)
 
     # the Gymnasium API -------------------------------------------------------------------------
-    def _check_options(self, options: Any) -> dict[str, Any]:
+    def _check_options(self, options: object) -> dict[str, Any]:
         if options is None:
             return {}
         if not isinstance(options, dict):
@@ -608,7 +610,7 @@ class SoftsimEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
             self._show()
         return obs, info
 
-    def _action(self, action: Any) -> np.ndarray:
+    def _action(self, action: object) -> np.ndarray:
         """The action as floats in [-1, 1], or one clear error naming what was wrong."""
         n = self._map.size
         expected = f"{n} finite numbers in [-1, 1] (shape ({n},))"

@@ -15,7 +15,7 @@ import os
 import time
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol, SupportsFloat
 
 import gymnasium
 import numpy as np
@@ -28,8 +28,20 @@ from softsim.sim.recording import Recorder, assemble
 from softsim.sim.runner import _collect_contacts, _contact_arrays, _empty_contacts
 from softsim.trajectory import Trajectory
 
-Observation = Any
+Observation = dict[str, np.ndarray] | np.ndarray
 """What the environment gives the policy (a dict, or a wrapper's array)."""
+
+
+class Predictor(Protocol):
+    """A trained model with Stable-Baselines3's ``predict``."""
+
+    def predict(
+        self, observation: Observation, deterministic: bool = False
+    ) -> tuple[np.ndarray, object]: ...
+
+
+Policy = Callable[[Observation], np.ndarray] | Predictor
+"""What :func:`record` plays: a function of the observation, or a model with ``predict``."""
 
 
 def softsim_env(env: gymnasium.Env[Any, Any]) -> SoftsimEnv:
@@ -66,7 +78,7 @@ class EpisodeRecorder:
         self.recorder.take(env.data, meas, clean=clean)
 
 
-def _act(policy: Any, obs: Observation) -> np.ndarray:
+def _act(policy: Policy, obs: Observation) -> np.ndarray:
     if hasattr(policy, "predict"):  # a Stable-Baselines3 model
         return np.asarray(policy.predict(obs, deterministic=True)[0])
     return np.asarray(policy(obs))
@@ -74,7 +86,7 @@ def _act(policy: Any, obs: Observation) -> np.ndarray:
 
 def record(
     env: gymnasium.Env[Any, Any],
-    policy: Callable[[Observation], np.ndarray] | Any,
+    policy: Policy,
     seed: int | None = None,
     *,
     options: dict[str, Any] | None = None,
@@ -183,7 +195,7 @@ class VideoRecorder(gymnasium.Wrapper[Any, Any, Any, Any], gymnasium.utils.Recor
         self.recording = False
         self.written: list[Path] = []
 
-    def reset(self, **kwargs: Any) -> tuple[Any, dict[str, Any]]:
+    def reset(self, **kwargs: Any) -> tuple[Observation, dict[str, Any]]:
         self._flush()
         obs, info = self.env.reset(**kwargs)
         self.episode += 1
@@ -192,7 +204,7 @@ class VideoRecorder(gymnasium.Wrapper[Any, Any, Any, Any], gymnasium.utils.Recor
             self._frame()
         return obs, info
 
-    def step(self, action: Any) -> tuple[Any, Any, bool, bool, dict[str, Any]]:
+    def step(self, action: object) -> tuple[Observation, SupportsFloat, bool, bool, dict[str, Any]]:
         out = self.env.step(action)
         if self.recording:
             self._frame()

@@ -13,7 +13,7 @@ from __future__ import annotations
 import math
 import sys
 from collections.abc import Sequence
-from typing import Any, ClassVar
+from typing import ClassVar
 
 import numpy as np
 
@@ -74,9 +74,14 @@ def alternation(n: int) -> np.ndarray:
     return _ALTERNATION[n]
 
 
-def alpha_poly(s: np.ndarray, a1: Any, a2: Any, extra: Sequence[Any]):
+def alpha_poly(
+    s: np.ndarray,
+    a1: float | np.ndarray,
+    a2: float | np.ndarray,
+    extra: Sequence[float | np.ndarray] | np.ndarray,
+) -> np.ndarray:
     """alpha = a1 s + a2 s^2 + a3 s^3 + ... by Horner (coefficients broadcast against s)."""
-    p: Any = 0.0
+    p: float | np.ndarray = 0.0
     for c in reversed(extra):
         p = (p + c) * s
     return (a1 + (a2 + p) * s) * s

@@ -99,7 +99,7 @@ class Options:
     explicit: frozenset[str] = frozenset()
 
 
-def check_target(target: Any) -> np.ndarray:
+def check_target(target: object) -> np.ndarray:
     """Target as a float array (3,) in m, or an InputError naming the problem."""
     return vector("target", target)
 

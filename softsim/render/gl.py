@@ -9,7 +9,7 @@ exist and which Debian package provides each.
 from __future__ import annotations
 
 import os
-from typing import Any
+from typing import Protocol
 
 from softsim.errors import SoftsimError
 
@@ -55,7 +55,15 @@ def failure(name: str, exc: BaseException) -> RenderBackendError:
     )
 
 
-def create_context(width: int, height: int, name: str | None = None) -> Any:
+class GLContext(Protocol):
+    """What :func:`create_context` returns: MuJoCo's EGL, OSMesa or GLFW context."""
+
+    def make_current(self) -> None: ...
+
+    def free(self) -> None: ...
+
+
+def create_context(width: int, height: int, name: str | None = None) -> GLContext:
     """Create and make current an OpenGL context of the chosen back end (an object with
     ``make_current()`` and ``free()``)."""
     name = check_backend_name(name)

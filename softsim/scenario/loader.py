@@ -175,7 +175,7 @@ class Scenario:
         return from_dict(data, source=self.source)
 
 
-def _settable_default(value: Any) -> bool:
+def _settable_default(value: object) -> bool:
     if isinstance(value, bool | int | float | str) or value is None:
         return True
     if isinstance(value, tuple):
@@ -199,7 +199,7 @@ _EXPECT = dataclasses.make_dataclass(
 
 
 def _read_expect(
-    where: Where, table: Any, arm: ArmDesign, environment: EnvironmentDesign | None
+    where: Where, table: object, arm: ArmDesign, environment: EnvironmentDesign | None
 ) -> dict[str, float]:
     """The marks, each one a run can meet: an upper bound is >= 0 (every metric is), the hole
     clearance's lower bound at most what a centred arm leaves (hole radius - outer radius)."""
@@ -221,7 +221,7 @@ def _read_expect(
 
 
 def _read_environment(
-    where: Where, table: Any, plan: PlanTable
+    where: Where, table: object, plan: PlanTable
 ) -> tuple[EnvironmentDesign | None, dict[str, Any]]:
     """The EnvironmentDesign of an [environment] table (None if disabled) and its special keys.
 
@@ -268,7 +268,7 @@ def _read_environment(
     return construct(where, EnvironmentDesign, kwargs), special
 
 
-def _read_obstacle(where: Where, table: Any) -> tuple[str, ObstacleShape]:
+def _read_obstacle(where: Where, table: object) -> tuple[str, ObstacleShape]:
     """One ``[[environment.obstacles]]`` table: its ``shape`` (default ``"box"``; a registered
     name or a user's ``"module:Class"``, imported beside the scenario file) and that shape's
     fields, read as the types of its ``example``."""
@@ -290,7 +290,7 @@ def _read_obstacle(where: Where, table: Any) -> tuple[str, ObstacleShape]:
     return shape, construct(where, cls, args)
 
 
-def from_dict(data: Any, source: str = "<dict>", default_name: str | None = None) -> Scenario:
+def from_dict(data: object, source: str = "<dict>", default_name: str | None = None) -> Scenario:
     """Validate a scenario given as a dict (the parsed TOML or :meth:`Scenario.to_dict`)."""
     if not isinstance(data, dict):
         raise ScenarioError(f"{source}: expected a table of scenario settings, got {data!r}")

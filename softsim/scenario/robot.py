@@ -80,7 +80,10 @@ def shipped() -> list[Path]:
 
 
 def from_dict(
-    data: Any, source: str = "<dict>", default_name: str | None = None, arm_base: Any = None
+    data: object,
+    source: str = "<dict>",
+    default_name: str | None = None,
+    arm_base: dict[str, Any] | None = None,
 ) -> Robot:
     """Validate a robot given as a dict (a parsed robot file)."""
     if not isinstance(data, dict):
@@ -113,7 +116,7 @@ def from_dict(
     return Robot(name, description, arm, recording, gravity, source)
 
 
-def read_column_map(where: Where, table: Any, arm: ArmDesign) -> ColumnMap:
+def read_column_map(where: Where, table: object, arm: ArmDesign) -> ColumnMap:
     """A ``[recording]`` table as a :class:`ColumnMap` checked against the arm's tendons."""
     if not isinstance(table, dict):
         raise where.not_a_table(table)
@@ -134,7 +137,7 @@ def read_column_map(where: Where, table: Any, arm: ArmDesign) -> ColumnMap:
     return cmap
 
 
-def merge(base: dict[str, Any], over: Any) -> Any:
+def merge(base: dict[str, Any], over: object) -> object:
     """``over`` on top of ``base``, sub-tables merged key by key (a non-table replaces; a key
     given in radians replaces its ``_deg`` twin and the other way round)."""
     if not isinstance(over, dict) or not isinstance(base, dict):
@@ -148,7 +151,7 @@ def merge(base: dict[str, Any], over: Any) -> Any:
     return out
 
 
-def _toml_value(value: Any) -> str:
+def _toml_value(value: object) -> str:
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, int | float):

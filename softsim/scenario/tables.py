@@ -13,7 +13,7 @@ import dataclasses
 import inspect
 import math
 import re
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal, TypeAlias
@@ -114,7 +114,7 @@ class Params(Mapping[str, Any]):
     def __init__(self, values: Mapping[str, Any] | None = None) -> None:
         self._values = dict(values or {})
 
-    def __getitem__(self, name: str) -> Any:
+    def __getitem__(self, name: str) -> Any:  # noqa: ANN401 (a user's parameter: any TOML value)
         return self._values[name]
 
     def __iter__(self) -> Iterator[str]:
@@ -269,7 +269,7 @@ def build_path(pieces: tuple[PathPiece, ...] | list[PathPiece]) -> paths.Path:
     return built[0] if len(built) == 1 else paths.join(*built)
 
 
-def _any(where: Where, name: str, value: Any) -> Any:
+def _any(where: Where, name: str, value: object) -> object:
     """The path's pieces are read by :func:`read_piece` after the table's other keys."""
     return value
 
@@ -344,7 +344,7 @@ def path_function(kind: str) -> Callable[..., paths.Path]:
     return function
 
 
-def read_piece(where: Where, index: int, piece: Any, name: str = "path") -> PathPiece:
+def read_piece(where: Where, index: int, piece: object, name: str = "path") -> PathPiece:
     """One path piece ``{kind = value}``: a length for ``straight``, else a table of arguments."""
     key_name = f"{name}[{index}]"
     expected = "a one-key table such as {straight = 0.1} or {arc = {radius = 0.35, angle_deg = 60}}"
@@ -397,7 +397,7 @@ def read_piece(where: Where, index: int, piece: Any, name: str = "path") -> Path
     return PathPiece(kind, out)
 
 
-def read_pieces(where: Where, pieces: Any, name: str) -> tuple[PathPiece, ...]:
+def read_pieces(where: Where, pieces: Iterable[object], name: str) -> tuple[PathPiece, ...]:
     """A non-empty list of path pieces."""
     return tuple(read_piece(where, i, p, name) for i, p in enumerate(pieces))
 
@@ -417,7 +417,7 @@ def _recording_path(where: Where, name: str) -> Path:
     raise where.error("recording", name, f"a CSV file that exists (looked for {looked})")
 
 
-def read_plan(where: Where, table: Any, arm: ArmDesign) -> PlanTable:
+def read_plan(where: Where, table: object, arm: ArmDesign) -> PlanTable:
     """The ``[plan]`` table of its kind; a traction path is also checked against the arm."""
     if not isinstance(table, dict):
         raise where.not_a_table(table)

@@ -38,6 +38,7 @@ from softsim.sim.scene import Scene
 from softsim.trajectory import Trajectory
 
 if TYPE_CHECKING:
+    from softsim.control.protocol import ControllerProtocol
     from softsim.scenario import Scenario
 
 __all__ = ["run_batch", "unbatchable"]
@@ -48,7 +49,7 @@ _WARN_ORDER = np.array([CHECKED_WARNINGS.index(w) for w in _WARNINGS])
 _WARN_NAMES = [w.name for w in _WARNINGS]
 
 
-def unbatchable(scenes: Sequence[Scene], controllers: Sequence[Any]) -> str | None:
+def unbatchable(scenes: Sequence[Scene], controllers: Sequence[ControllerProtocol]) -> str | None:
     """Why these worlds cannot run as one batch (None when they can)."""
     if not scenes:
         return "no worlds"

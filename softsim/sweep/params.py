@@ -42,7 +42,7 @@ class Param:
     """One swept key and its values (TOML values: numbers, strings, booleans, lists)."""
 
     key: str
-    values: tuple[Any, ...]
+    values: tuple[object, ...]
 
 
 def split_values(text: str) -> list[str]:
@@ -69,7 +69,7 @@ def split_values(text: str) -> list[str]:
 _BARE = re.compile(r"^[A-Za-z_][A-Za-z0-9_.\-]*$")
 
 
-def parse_value(text: str, key: str = "value") -> Any:
+def parse_value(text: str, key: str = "value") -> object:
     """A TOML value from text; a bare word that is not TOML (``open_loop``) is a string."""
     if not text:
         raise SweepError(f"{key}: empty value (expected a TOML value such as 6, 9.81 or open_loop)")
@@ -93,7 +93,7 @@ def parse_param(text: str) -> Param:
     return make_param(key, values)
 
 
-def make_param(key: str, values: Sequence[Any]) -> Param:
+def make_param(key: str, values: Sequence[object]) -> Param:
     """A :class:`Param` with a checked key and at least one value, no value twice."""
     key = canonical_key(key)
     vals = tuple(values)
@@ -113,7 +113,7 @@ def canonical_key(key: str) -> str:
     return ALIASES.get(key, key)
 
 
-def set_key(data: dict[str, Any], key: str, value: Any) -> None:
+def set_key(data: dict[str, Any], key: str, value: object) -> None:
     """Set a dotted key in a scenario dict (tables created as needed).
 
     An angle key replaces its ``*_deg`` twin and vice versa, so an override never collides
@@ -133,7 +133,7 @@ def set_key(data: dict[str, Any], key: str, value: Any) -> None:
     table[last] = value
 
 
-def format_value(value: Any) -> str:
+def format_value(value: object) -> str:
     """A value as it appears in folder names and tables (TOML-like, compact)."""
     if isinstance(value, bool):
         return "true" if value else "false"
@@ -144,7 +144,7 @@ def format_value(value: Any) -> str:
     return json.dumps(value, separators=(",", ":"))
 
 
-def variant_name(params: Mapping[str, Any]) -> str:
+def variant_name(params: Mapping[str, object]) -> str:
     """A stable, readable folder name: ``key=value`` pairs joined by ``__``.
 
     Characters other than letters, digits and ``. + - =`` become ``_``; a name longer than

@@ -50,7 +50,7 @@ def write_atomic(path: Path, data: bytes | str) -> Path:
     return write_bytes(path, data.encode() if isinstance(data, str) else data)
 
 
-def json_default(value: Any) -> Any:
+def json_default(value: object) -> object:
     """JSON for the values a report may hold beyond JSON's own (a :class:`Report`, numpy,
     dataclasses)."""
     if isinstance(value, Report):  # before the dataclass branch: its per-sample series stay out
@@ -64,7 +64,7 @@ def json_default(value: Any) -> Any:
     return str(value)
 
 
-def json_text(value: Any) -> str:
+def json_text(value: object) -> str:
     """Indented JSON text with a final newline."""
     return json.dumps(value, indent=2, sort_keys=False, default=json_default) + "\n"
 
@@ -130,7 +130,7 @@ def store(folder: Path, variant: Variant, result: dict[str, Any]) -> Row:
         return Row(variant, "failed", error=result["error"], wall_s=result["wall_s"])
 
 
-def _scalar(value: Any) -> Any:
+def _scalar(value: object) -> object:
     if isinstance(value, list | dict):
         return json.dumps(value, separators=(",", ":"))
     return value

@@ -148,7 +148,7 @@ def from_scenario(
     )
 
 
-def _param_table(path: Path, table: str, values: Any) -> list[Param]:
+def _param_table(path: Path, table: str, values: object) -> list[Param]:
     if not isinstance(values, dict):
         raise SweepError(f"{path}: [{table}]: expected a table of KEY = [values], got {values!r}")
     out = []
