@@ -26,10 +26,22 @@
         <geom name="nesf_wall_visual" class="visual" type="mesh" rgba="0.7 0.7 0.75 1" mesh="nesf_wall"/>
         <body name="nesf_wall_plates">
           <inertial pos="0 0 0" mass="0"/>
-          <geom name="plate_px" class="collision" size="0.12093528279564886 0.1 0.0025" pos="0.13806471720435115 0 0.0025" type="box" conaffinity="2" friction="0.3" rgba="0.55 0.55 0.6 0.5"/>
-          <geom name="plate_nx" class="collision" size="0.041435282795648856 0.1 0.0025" pos="-0.05856471720435115 0 0.0025" type="box" conaffinity="2" friction="0.3" rgba="0.55 0.55 0.6 0.5"/>
-          <geom name="plate_py" class="collision" size="0.017129434408702293 0.041435282795648856 0.0025" pos="0 0.05856471720435115 0.0025" type="box" conaffinity="2" friction="0.3" rgba="0.55 0.55 0.6 0.5"/>
-          <geom name="plate_ny" class="collision" size="0.017129434408702293 0.041435282795648856 0.0025" pos="0 -0.05856471720435115 0.0025" type="box" conaffinity="2" friction="0.3" rgba="0.55 0.55 0.6 0.5"/>
+          <body name="nesf_plate_px" pos="0.13806471720435115 0 0.0025">
+            <inertial pos="0 0 0" mass="0"/>
+            <geom name="plate_px" class="collision" size="0.12093528279564886 0.1 0.0025" type="box" conaffinity="2" friction="0.3" rgba="0.55 0.55 0.6 0.5"/>
+          </body>
+          <body name="nesf_plate_nx" pos="-0.05856471720435115 0 0.0025">
+            <inertial pos="0 0 0" mass="0"/>
+            <geom name="plate_nx" class="collision" size="0.041435282795648856 0.1 0.0025" type="box" conaffinity="2" friction="0.3" rgba="0.55 0.55 0.6 0.5"/>
+          </body>
+          <body name="nesf_plate_py" pos="0 0.05856471720435115 0.0025">
+            <inertial pos="0 0 0" mass="0"/>
+            <geom name="plate_py" class="collision" size="0.017129434408702293 0.041435282795648856 0.0025" type="box" conaffinity="2" friction="0.3" rgba="0.55 0.55 0.6 0.5"/>
+          </body>
+          <body name="nesf_plate_ny" pos="0 -0.05856471720435115 0.0025">
+            <inertial pos="0 0 0" mass="0"/>
+            <geom name="plate_ny" class="collision" size="0.017129434408702293 0.041435282795648856 0.0025" type="box" conaffinity="2" friction="0.3" rgba="0.55 0.55 0.6 0.5"/>
+          </body>
         </body>
         <body name="nesf_hole_ring">
           <inertial pos="0 0 0" mass="0"/>
@@ -60,16 +72,31 @@
         </body>
       </body>
       <body name="nesf_enclosure">
-        <geom name="enclosure_px" class="collision" size="0.002 0.1 0.24355" pos="0.261 0 0.24355" type="box" conaffinity="2" friction="0.3" rgba="0.55 0.55 0.6 0.5"/>
-        <geom name="enclosure_px_visual" class="visual" size="0.002 0.1 0.24355" pos="0.261 0 0.24355" type="box" rgba="0.8 0.8 0.85 0.12"/>
-        <geom name="enclosure_nx" class="collision" size="0.002 0.1 0.24355" pos="-0.10200000000000001 0 0.24355" type="box" conaffinity="2" friction="0.3" rgba="0.55 0.55 0.6 0.5"/>
-        <geom name="enclosure_nx_visual" class="visual" size="0.002 0.1 0.24355" pos="-0.10200000000000001 0 0.24355" type="box" rgba="0.8 0.8 0.85 0.12"/>
-        <geom name="enclosure_py" class="collision" size="0.1795 0.002 0.24355" pos="0.0795 0.10200000000000001 0.24355" type="box" conaffinity="2" friction="0.3" rgba="0.55 0.55 0.6 0.5"/>
-        <geom name="enclosure_py_visual" class="visual" size="0.1795 0.002 0.24355" pos="0.0795 0.10200000000000001 0.24355" type="box" rgba="0.8 0.8 0.85 0.12"/>
-        <geom name="enclosure_ny" class="collision" size="0.1795 0.002 0.24355" pos="0.0795 -0.10200000000000001 0.24355" type="box" conaffinity="2" friction="0.3" rgba="0.55 0.55 0.6 0.5"/>
-        <geom name="enclosure_ny_visual" class="visual" size="0.1795 0.002 0.24355" pos="0.0795 -0.10200000000000001 0.24355" type="box" rgba="0.8 0.8 0.85 0.12"/>
-        <geom name="enclosure_back" class="collision" size="0.1795 0.1 0.002" pos="0.0795 0 0.4891" type="box" conaffinity="2" friction="0.3" rgba="0.55 0.55 0.6 0.5"/>
-        <geom name="enclosure_back_visual" class="visual" size="0.1795 0.1 0.002" pos="0.0795 0 0.4891" type="box" rgba="0.8 0.8 0.85 0.12"/>
+        <body name="nesf_enclosure_px" pos="0.261 0 0.24355">
+          <inertial pos="0 0 0" mass="0"/>
+          <geom name="enclosure_px" class="collision" size="0.002 0.1 0.24355" type="box" conaffinity="2" friction="0.3" rgba="0.55 0.55 0.6 0.5"/>
+          <geom name="enclosure_px_visual" class="visual" size="0.002 0.1 0.24355" type="box" rgba="0.8 0.8 0.85 0.12"/>
+        </body>
+        <body name="nesf_enclosure_nx" pos="-0.10200000000000001 0 0.24355">
+          <inertial pos="0 0 0" mass="0"/>
+          <geom name="enclosure_nx" class="collision" size="0.002 0.1 0.24355" type="box" conaffinity="2" friction="0.3" rgba="0.55 0.55 0.6 0.5"/>
+          <geom name="enclosure_nx_visual" class="visual" size="0.002 0.1 0.24355" type="box" rgba="0.8 0.8 0.85 0.12"/>
+        </body>
+        <body name="nesf_enclosure_py" pos="0.0795 0.10200000000000001 0.24355">
+          <inertial pos="0 0 0" mass="0"/>
+          <geom name="enclosure_py" class="collision" size="0.1795 0.002 0.24355" type="box" conaffinity="2" friction="0.3" rgba="0.55 0.55 0.6 0.5"/>
+          <geom name="enclosure_py_visual" class="visual" size="0.1795 0.002 0.24355" type="box" rgba="0.8 0.8 0.85 0.12"/>
+        </body>
+        <body name="nesf_enclosure_ny" pos="0.0795 -0.10200000000000001 0.24355">
+          <inertial pos="0 0 0" mass="0"/>
+          <geom name="enclosure_ny" class="collision" size="0.1795 0.002 0.24355" type="box" conaffinity="2" friction="0.3" rgba="0.55 0.55 0.6 0.5"/>
+          <geom name="enclosure_ny_visual" class="visual" size="0.1795 0.002 0.24355" type="box" rgba="0.8 0.8 0.85 0.12"/>
+        </body>
+        <body name="nesf_enclosure_back" pos="0.0795 0 0.4891">
+          <inertial pos="0 0 0" mass="0"/>
+          <geom name="enclosure_back" class="collision" size="0.1795 0.1 0.002" type="box" conaffinity="2" friction="0.3" rgba="0.55 0.55 0.6 0.5"/>
+          <geom name="enclosure_back_visual" class="visual" size="0.1795 0.1 0.002" type="box" rgba="0.8 0.8 0.85 0.12"/>
+        </body>
       </body>
       <body name="nesf_pipe">
         <geom name="nesf_pipe_visual" class="visual" type="mesh" rgba="0.55 0.75 0.9 0.35" mesh="nesf_pipe"/>

@@ -411,10 +411,10 @@ def build_environment(
     for name, (xa, xb), (ya, yb) in plates:
         centre = np.array([0.5 * (xa + xb), 0.5 * (ya + yb), 0.5 * t])
         _add_box(
-            plates_body,
+            _static_body(plates_body, f"nesf_{name}", centre, eye),
             collision,
             name,
-            centre,
+            np.zeros(3),
             eye,
             [0.5 * (xb - xa), 0.5 * (yb - ya), 0.5 * t],
             fr,
@@ -455,13 +455,13 @@ def build_environment(
             ),
         ]
         for name, centre, half in sides:
-            _add_box(box, collision, name, np.asarray(centre), eye, half, fr, wall_rgba)
-            box.add_geom(
+            side = _static_body(box, f"nesf_{name}", np.asarray(centre), eye)
+            _add_box(side, collision, name, np.zeros(3), eye, half, fr, wall_rgba)
+            side.add_geom(
                 visual,
                 name=f"{name}_visual",
                 type=mujoco.mjtGeom.mjGEOM_BOX,
                 size=list(half),
-                pos=list(centre),
                 rgba=[0.8, 0.8, 0.85, 0.12],
             )
 
