@@ -2,9 +2,11 @@
 
 For the tendon step (segment 1, 0 -> 10 N) and the release from a tip-force bend, the tip path's
 RMS distance from ``tests/rod_dynamics.py`` over 1.5 s (mm and % of the arm's length) at 10, 2 and
-1 ms, with the wall time per simulated second; and the numerical damping ratio of bending modes 1
-and 2 of the undamped arm (damping_ratio 0), from the decay of a free release projected on each
-mode (a line fitted to the log of the peaks). Writes ``benchmarks/results/dynamics.md``.
+1 ms and at the step that ``[physics] timestep = "auto"`` picks for the pipe crossing, with the
+wall time per simulated second; the numerical damping ratio of bending modes 1 and 2 of the
+undamped arm (damping_ratio 0), from the decay of a free release projected on each mode (a line
+fitted to the log of the peaks); and the pipe crossing's real-time factor at the default and the
+"auto" step. Writes ``benchmarks/results/dynamics.md``.
 Run: ``.venv/bin/python benchmarks/dynamics.py [--out PATH]``.
 """
 
@@ -26,6 +28,7 @@ import rod_dynamics as rd  # noqa: E402  the tests' independent reference
 import test_rod_dynamics as cmp  # noqa: E402  the tests' arm runs and error measure
 from _common import cpu_name  # noqa: E402
 
+from softsim import pipeline, scenario  # noqa: E402
 from softsim.atomic import write_text  # noqa: E402
 from softsim.design import ArmDesign, Backbone  # noqa: E402
 from softsim.sim.modes import normal_modes  # noqa: E402
@@ -82,6 +85,34 @@ def numerical_damping(timestep: float, omega: np.ndarray) -> tuple[float, float]
     return ratios[0], ratios[1]
 
 
+def pipe_crossing_speed(pipe: scenario.Scenario, auto: float, repeats: int = 2) -> list[str]:
+    """The pipe crossing at the default step and at ``timestep = "auto"``, alternated, each
+    one's best real-time factor (wall clock, and of its physics alone) and its marks."""
+    runs = {"default (10 ms)": pipe, f'"auto" ({auto * 1e3:g} ms)': pipe.replace(
+        physics={"timestep": "auto"})}  # fmt: skip
+    best: dict[str, tuple[float, float, bool]] = {}
+    for _ in range(repeats):
+        for label, sc in runs.items():
+            _, rep = pipeline.run_scenario(sc, progress=False)
+            got = (rep["realtime_factor"], rep["physics_realtime_factor"], bool(rep["passed"]))
+            if label not in best or got[0] > best[label][0]:
+                best[label] = got
+    base = best["default (10 ms)"][0]
+    out = [
+        "## The pipe crossing per step",
+        "",
+        f"The pipe crossing (`scenarios/pipe_crossing.toml`) at each step, best of {repeats} "
+        "alternated runs in this process; issue 19 asks for >= 10x real time on 2 cores.",
+        "",
+        "| timestep | real-time factor (x) | of its physics alone (x) | against the default "
+        "| marks met |",
+        "|---|---|---|---|---|",
+    ]
+    for label, (rtf, phys, ok) in best.items():
+        out.append(f"| {label} | {rtf:.1f} | {phys:.1f} | {rtf / base:.2f} | {ok} |")
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "dynamics.md")
@@ -96,6 +127,8 @@ def main() -> None:
     lines = [
         "# Dynamics against the planar rod reference",
         "",
+        "## The default arm against the rod, per step",
+        "",
         f"Machine: {cpu_name()}. Default arm, base fixed, gravity off, damping_ratio 0.2, "
         "integrator `discrete`; the reference is `tests/rod_dynamics.py` (Kirchhoff rod with the "
         f"discs, Kelvin-Voigt damping). Tip path RMS over {cmp.DURATION} s sampled every "
@@ -106,20 +139,24 @@ def main() -> None:
         "bend, each bending mode's coordinate over 10 s, a line through the log of its peaks "
         "down to 1% of the first (implicit Euler would give omega h / 2).",
         "",
-        "| step (ms) | tendon step RMS (mm) | % L | wall (s/s) | release RMS (mm) | % L "
-        "| numerical zeta mode 1 | mode 2 |",
+        "| step (ms) | tendon step RMS (mm) | tendon step (% L) | wall (s/s) | release RMS (mm) "
+        "| release (% L) | numerical zeta mode 1 | mode 2 |",
         "|---|---|---|---|---|---|---|---|",
     ]
-    for h in STEPS:
+    pipe = scenario.load("pipe_crossing")
+    auto = pipeline.auto_timestep(pipe.replace(physics={"timestep": "auto"}))
+    for h in sorted({*STEPS, auto}, reverse=True):
         path, wall_s = timed(lambda h=h: cmp.arm_step(h))
         e_s = cmp.tip_error(path, step_ref)
         e_r = cmp.tip_error(cmp.arm_release(h, float(omega[0])), release_ref)
         z1, z2 = numerical_damping(h, omega)
         lines.append(
-            f"| {h * 1e3:g} | {e_s * 1e3:.2f} | {100 * e_s / length:.3f} | {wall_s:.3f} "
+            f"| {h * 1e3:g}{' (auto)' if h == auto else ''} | {e_s * 1e3:.2f} "
+            f"| {100 * e_s / length:.3f} | {wall_s:.3f} "
             f"| {e_r * 1e3:.2f} | {100 * e_r / length:.3f} | {z1:.2e} | {z2:.2e} |"
         )
         print(lines[-1], flush=True)
+    lines += ["", *pipe_crossing_speed(pipe, auto)]
     text = "\n".join(lines) + "\n"
     print(text)
     write_text(args.out, text)

@@ -68,6 +68,21 @@ BLOCKS = {
         keep=lambda r: r["links"] == "1",
         note="Beam theory from `tests/beam.py`; zeta at `damping_ratio` = 0.2.",
     ),
+    "dynamics": Block(
+        "dynamics.md",
+        "The default arm against the rod, per step",
+        "benchmarks/dynamics.py",
+        columns=(
+            "step (ms)",
+            "tendon step (% L)",
+            "release (% L)",
+            "numerical zeta mode 1",
+            "mode 2",
+        ),
+        keep=lambda r: r["step (ms)"] in ("10", "5 (auto)", "1"),
+        note="Tip RMS over 1.5 s from `tests/rod_dynamics.py` (target 0.5% of L); zeta: "
+        "numerical, undamped arm.",
+    ),
     "sensing": Block(
         "ik_vs_physics.md",
         "Settled tip and shape error per controller",

@@ -18,6 +18,7 @@ of the physics that the controllers are not told about.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 import re
 import time as _time
@@ -30,13 +31,14 @@ import mujoco
 import numpy as np
 
 from softsim import ik, metrics, recording, traction
-from softsim.checks import geometry
+from softsim.checks import geometry, limits
 from softsim.control import ControllerError, ControllerProtocol, Gains, make
 from softsim.control.sensing import MODES, Sensing, with_sensing
 from softsim.control.sensing import describe as describe_sensing
 from softsim.design import ArmDesign, EnvironmentDesign
-from softsim.errors import SoftsimError
-from softsim.mjcf import ModelOptions, scene_spec
+from softsim.errors import InputError, SoftsimError
+from softsim.mjcf import ModelOptions, arm_spec, scene_spec
+from softsim.mjcf.options import DEFAULT_TIMESTEP
 from softsim.pathmetrics import Clearance
 from softsim.plan import Plan, from_ik_trajectory, from_traction, point_to_point
 from softsim.registry import PluginError
@@ -53,7 +55,7 @@ from softsim.scenario import (
     combinations,
 )
 from softsim.scenario.tables import MAX_SENSOR_NOISE
-from softsim.sim import perturb, replay
+from softsim.sim import modes, perturb, replay
 from softsim.sim.checks import guard
 from softsim.sim.runner import run
 from softsim.sim.scene import Scene, SceneError
@@ -152,16 +154,56 @@ def upright_frame(design: ArmDesign) -> np.ndarray:
 
 def model_options(scenario: Scenario) -> ModelOptions:
     """The MJCF builders' options for the scenario's ``[physics]`` (an unset timestep or
-    integrator keeps the builders' default)."""
+    integrator keeps the builders' default; ``"auto"`` is :func:`auto_timestep`'s step)."""
     ph = scenario.physics
     options = ModelOptions(actuator=ph.actuator)
-    if ph.timestep is not None:
+    if ph.timestep == "auto":
+        options = options.replace(timestep=auto_timestep(scenario))
+    elif ph.timestep is not None:
         options = options.replace(timestep=ph.timestep)
     if ph.integrator is not None:
         options = options.replace(integrator=ph.integrator)
     if ph.placement == "upright":
         return options.replace(insertion_frame=upright_frame(scenario.arm))
     return options.replace(placement=ph.placement)
+
+
+def auto_timestep(scenario: Scenario) -> float:
+    """The step of ``[physics] timestep = "auto"`` (s): the largest that divides the control
+    tick (1 / ``[control] rate``) and keeps the ``discrete`` integrator's numerical damping of
+    the arm's first three bending modes and first twist mode at most a tenth of the material's
+    (:func:`softsim.sim.modes.damping_step`, on the arm's modes with its base fixed and its
+    tendons slack, as ``softsim model --report`` prints them). A :class:`ScenarioError` for
+    another integrator, an undamped arm, or a step under the scenario file's 1e-5 s."""
+    ph = scenario.physics
+    integrator = ph.integrator or ModelOptions().integrator
+    where = f'{scenario.source}: [physics] timestep = "auto"'
+    if integrator != "discrete":
+        raise ScenarioError(
+            f"{where}: chooses the step of the discrete integrator, whose numerical damping of "
+            f"each mode is known; with integrator {integrator!r} give a timestep in seconds"
+        )
+    try:
+        limit, mode = _damping_step(scenario.arm)
+    except InputError as exc:
+        raise ScenarioError(f"{where}: {exc}") from None
+    tick = 1.0 / float(scenario.control.rate)
+    step = tick / math.ceil(tick / min(limit, DEFAULT_TIMESTEP) - 1e-9)
+    if step <= 1e-5:
+        raise ScenarioError(
+            f"{where}: the arm's {mode} mode needs a step of {limit:.3g} s or less, under the "
+            "1e-5 s a scenario file may ask for (stiffen or damp the arm, or give a timestep)"
+        )
+    return step
+
+
+@functools.lru_cache(maxsize=16)
+def _damping_step(arm: ArmDesign) -> tuple[float, str]:
+    """:func:`softsim.sim.modes.damping_step` of the arm alone (base fixed, gravity off, tendons
+    as tension motors so that no servo stiffness enters), kept per design."""
+    options = ModelOptions(actuator="tension", gravity=False, slide=False)
+    model = arm_spec(arm, options).compile()
+    return modes.damping_step(model)
 
 
 def build_scene(scenario: Scenario, *, spec_hook: SpecHook | None = None) -> Scene:
@@ -324,6 +366,9 @@ def prepare(
     pert = perturbation if perturbation is not None and not perturbation.is_nominal else None
     plan = from_scenario(scenario)
     geometry.check(scenario, plan, duration)
+    if scenario.physics.timestep == "auto":  # its physics steps, counted now it is chosen
+        chosen = dataclasses.replace(scenario.physics, timestep=auto_timestep(scenario))
+        limits.check_run(scenario.source, scenario.run, chosen, duration)
     if pert is None:
         scene = build_scene(scenario)
     else:
@@ -383,9 +428,10 @@ def run_replay(
     gravity = replay_gravity(scenario)
     if p.mode == "dynamic":
         ph = scenario.physics
+        step = auto_timestep(scenario) if ph.timestep == "auto" else ph.timestep
         result = replay.replay_dynamic(
             scenario.arm, data, scenario.recording, gravity,
-            timestep=ph.timestep, integrator=ph.integrator,
+            timestep=step, integrator=ph.integrator,
         )  # fmt: skip
     else:
         result = replay.replay_quasi_static(scenario.arm, data, scenario.recording, gravity)

@@ -184,3 +184,81 @@ def test_softsim_model_report_prints_each_modes_damping(capsys) -> None:
     assert "integrator discrete, step 10 ms" in out
     (line,) = [s for s in out.splitlines() if s.strip().startswith("bending 2")]
     assert "(-7.2%)" in line and "0.23" in line
+
+
+def _arm_at(scenario_name: str, timestep: float) -> mujoco.MjModel:
+    """The scenario's arm, base fixed, gravity off, tendons slack, at ``timestep``."""
+    from softsim import scenario
+
+    design = scenario.load(scenario_name).arm
+    return _fixed_base_model(design, gravity=False, timestep=timestep)
+
+
+@pytest.mark.parametrize("name", ["pipe_crossing", "ftdcr_v4_val"])
+def test_the_auto_step_is_the_largest_tick_divisor_at_a_tenth_of_the_material_damping(
+    name: str,
+) -> None:
+    """``timestep = "auto"`` on the paper's arm and on the 0.19 m robot: the step divides the
+    control tick, and the arm released from each mode's shape at that step decays with at most a
+    tenth of the material's damping ratio in every mode (measured from MuJoCo's own steps, not the
+    formula the choice inverts); one step fewer per tick puts some mode above the tenth."""
+    from softsim import pipeline, scenario
+
+    sc = scenario.load(name).replace(physics={"timestep": "auto"})
+    step = pipeline.auto_timestep(sc)
+    tick = 1.0 / sc.control.rate
+    per_tick = round(tick / step)
+    assert per_tick * step == pytest.approx(tick, rel=1e-12)
+
+    def ratios(h: float) -> list[float]:
+        return [
+            row.measured_zeta / row.material_zeta
+            for row in mode_table(_arm_at(name, h), "discrete")
+        ]
+
+    assert len(ratios(step)) == 4
+    assert max(ratios(step)) <= 0.1
+    assert max(ratios(tick / (per_tick - 1))) > 0.1
+
+
+def test_the_auto_step_is_refused_in_one_line_where_no_step_can_meet_it() -> None:
+    from softsim import pipeline, scenario
+    from softsim.scenario import ScenarioError
+
+    base = scenario.load("pipe_crossing")
+    undamped = base.replace(physics={"timestep": "auto"}, arm={"backbone": {"damping_ratio": 0.0}})
+    with pytest.raises(
+        ScenarioError, match=r'timestep = "auto": bending 1: material damping ratio 0'
+    ):
+        pipeline.auto_timestep(undamped)
+    rk4 = base.replace(physics={"timestep": "auto", "integrator": "RK4"})
+    with pytest.raises(ScenarioError, match=r"with integrator 'RK4' give a timestep in seconds"):
+        pipeline.build_scene(rk4)
+    with pytest.raises(ScenarioError, match=r"got \'fast\'") as err:
+        base.replace(physics={"timestep": "fast"})
+    assert '"auto"' in str(err.value) and "\n" not in str(err.value)
+
+
+@pytest.mark.slow
+def test_the_pipe_crossing_at_the_auto_step_meets_its_marks() -> None:
+    from softsim import pipeline, scenario
+
+    sc = scenario.load("pipe_crossing").replace(physics={"timestep": "auto"})
+    traj, report = pipeline.run_scenario(sc, progress=False)
+    assert traj.meta["timestep"] == pytest.approx(pipeline.auto_timestep(sc))
+    assert traj.meta["timestep"] < 0.01
+    assert report["passed"], report["expectations"]
+
+
+def test_the_auto_steps_physics_steps_are_counted_against_the_limit(monkeypatch) -> None:
+    """The run's size is checked with the step "auto" chooses: 16 s (pre-roll included) is 1600
+    steps at 10 ms, under a limit of 2000, and 3200 at the default arm's 5 ms, over it."""
+    from softsim import pipeline, scenario
+    from softsim.checks import limits
+
+    monkeypatch.setattr(limits, "MAX_PHYSICS_STEPS", 2000)
+    base = scenario.load("pipe_crossing")
+    pipeline.prepare(base, duration=15.0)
+    auto = base.replace(physics={"timestep": "auto"})
+    with pytest.raises(limits.LimitError, match=r"at a 0\.005 s timestep gives 3,200 physics"):
+        pipeline.prepare(auto, duration=15.0)

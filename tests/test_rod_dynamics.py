@@ -214,6 +214,19 @@ def test_the_arm_follows_the_rod_after_a_tendon_step_at_the_default_step(
     assert err < TARGET * ArmDesign().total_length
 
 
+def test_the_arm_follows_the_rod_after_a_tendon_step_at_the_auto_step(
+    step_reference: rd.Response,
+) -> None:
+    """``[physics] timestep = "auto"`` (the step at which the integrator adds at most a tenth of
+    the material's damping to the first modes) brings the default arm within the target: measured
+    2.06 mm (0.27% of the length) at its 5 ms."""
+    from softsim import pipeline, scenario
+
+    sc = scenario.load("pipe_crossing").replace(physics={"timestep": "auto"})
+    err = tip_error(arm_step(pipeline.auto_timestep(sc)), step_reference)
+    assert err < TARGET * ArmDesign().total_length
+
+
 @pytest.mark.parametrize("timestep", [0.01, 0.001], ids=["default-10ms", "1ms"])
 def test_the_arm_follows_the_rod_after_a_release(
     rod: rd.PlanarRod, release_reference: rd.Response, timestep: float

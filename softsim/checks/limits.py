@@ -215,8 +215,8 @@ def check_run(
             f"{MAX_DURATION:g} s"
         )
     simulated = duration + run.preroll
-    step = physics.timestep
-    if step is not None and simulated / step > MAX_PHYSICS_STEPS:
+    step = physics.timestep  # "auto": checked once softsim.pipeline.auto_timestep has chosen it
+    if isinstance(step, float) and simulated / step > MAX_PHYSICS_STEPS:
         raise LimitError(
             f"{source}: {key}: {duration!r} s (+ {run.preroll:g} s pre-roll) at a {step:g} s "
             f"timestep gives {simulated / step:,.0f} physics steps, more than "

@@ -23,9 +23,10 @@ def _report(name: str) -> int:
     import math
 
     from softsim import scenario as scenario_module
+    from softsim.errors import InputError
     from softsim.mjcf import arm_spec
-    from softsim.pipeline import model_options
-    from softsim.sim.modes import mode_table, normal_modes
+    from softsim.pipeline import auto_timestep, model_options
+    from softsim.sim.modes import damping_step, mode_table, normal_modes
 
     sc = scenario_module.load(name)
     opts = model_options(sc).replace(actuator="tension", gravity=False, slide=False)
@@ -56,6 +57,22 @@ def _report(name: str) -> int:
         f"(implicitfast, euler) is stable below a step of 2 / omega = {2e3 / top:.3g} ms; "
         "'ratio' is numerical over material damping (at a tenth or less the material's rules)"
     )
+    try:
+        limit, mode = damping_step(model, modes)
+    except InputError as exc:
+        print(f"  no step keeps the damping at a tenth: {exc}")
+        return 0
+    line = (
+        f"  discrete: a step of {limit * 1e3:.3g} ms or less keeps every mode's ratio at 0.1 or "
+        f"under ({mode} sets it)"
+    )
+    if sc.physics.integrator in (None, "discrete"):
+        chosen = auto_timestep(sc.replace(physics={"timestep": "auto"}))
+        line += (
+            f'; [physics] timestep = "auto" takes {chosen * 1e3:.3g} ms, the largest that divides '
+            f"the {1e3 / sc.control.rate:g} ms control tick"
+        )
+    print(line)
     return 0
 
 

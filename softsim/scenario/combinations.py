@@ -52,7 +52,10 @@ REPLAY_MARKS = ("tip_rmse_mm", "tip_rmse_registered_mm", "tip_error_max_mm")
 
 
 def tick_rate(scenario: Scenario) -> float:
-    """The control tick rate the runner will use (Hz): ``rate`` rounded to whole physics steps."""
+    """The control tick rate the runner will use (Hz): ``rate`` rounded to whole physics steps
+    (an ``"auto"`` step divides the tick, so the rate stays as asked)."""
+    if scenario.physics.timestep == "auto":
+        return scenario.control.rate
     dt = scenario.physics.timestep or DEFAULT_TIMESTEP
     return 1.0 / (max(1, round(1.0 / (scenario.control.rate * dt))) * dt)
 
@@ -60,9 +63,10 @@ def tick_rate(scenario: Scenario) -> float:
 def check(scenario: Scenario) -> None:
     """Refuse the combinations of the module docstring (a :class:`ScenarioError`)."""
     c, source = scenario.control, scenario.source
-    dt = scenario.physics.timestep or DEFAULT_TIMESTEP
-    if c.rate > 1.0 / dt * (1.0 + 1e-9):
-        which = "[physics] timestep" if scenario.physics.timestep else "the default timestep"
+    step = scenario.physics.timestep
+    dt = DEFAULT_TIMESTEP if step is None else step
+    if isinstance(dt, float) and c.rate > 1.0 / dt * (1.0 + 1e-9):  # "auto" divides the tick
+        which = "[physics] timestep" if step is not None else "the default timestep"
         raise ScenarioError(
             f"{source}: [control] rate: expected at most 1 / timestep = {1.0 / dt:g} Hz (one "
             f"command per physics step; {which} is {dt:g} s), got {c.rate!r}"

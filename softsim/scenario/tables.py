@@ -73,6 +73,22 @@ MAX_SENSOR_NOISE = 0.1
 in quadrature: where the tip tracker's direction noise reaches 1 rad, a sensor that says nothing."""
 
 
+_STEP = number(1e-5, 0.01, exclusive_min=True, unit="s")
+AUTO = "auto"
+
+
+def _timestep(where: Where, key_name: str, value: object) -> float | str:
+    """A step in (1e-5, 0.01] s, or ``"auto"``."""
+    if value == AUTO:
+        return AUTO
+    try:
+        return _STEP(where, key_name, value)
+    except InputError:
+        raise where.error(
+            key_name, value, 'a number > 1e-05 and <= 0.01 (s), or "auto" (chosen from the modes)'
+        ) from None
+
+
 @dataclass(frozen=True, kw_only=True)
 class PhysicsTable(Table):
     """``[physics]``: gravity (m/s^2, 0 switches it off), placement, timestep and integrator
@@ -81,7 +97,10 @@ class PhysicsTable(Table):
 
     gravity: float = key(number(0.0, 100.0, unit="m/s^2"), 9.81)
     placement: str = key(choice(PLACEMENTS), "vertical")
-    timestep: float | None = key(number(1e-5, 0.01, exclusive_min=True, unit="s"), None)
+    timestep: float | Literal["auto"] | None = key(_timestep, None)
+    """The physics step (s), or ``"auto"``: the largest step that divides the control tick and
+    keeps the ``discrete`` integrator's damping of the arm's first modes at a tenth of the
+    material's (:func:`softsim.pipeline.auto_timestep`)."""
     integrator: str | None = key(choice(INTEGRATORS), None)
     actuator: str = key(choice(ACTUATORS), "length")
     tip_payload: float = key(number(0.0, 10.0, unit="kg"), 0.0)

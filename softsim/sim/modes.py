@@ -129,20 +129,70 @@ class ModeRow:
     measured_frequency: float
 
 
-def mode_table(model: mujoco.MjModel, integrator: str, modes: Modes | None = None) -> list[ModeRow]:
-    """The first three distinct bending frequencies (one of each x/y pair) and the first twist
-    mode of a fixed-base arm model, each with its material and numerical damping (``modes``:
-    :func:`normal_modes` of ``model``, computed if not given)."""
-    modes = normal_modes(model) if modes is None else modes
+def mode_picks(modes: Modes) -> list[tuple[str, int]]:
+    """(label, index) of the modes that matter for an arm's motion: the first three distinct
+    bending modes (one of each x/y pair) and the first twist mode."""
     share = modes.twist_share
     bending = np.flatnonzero(share < 0.01)
     picks = [(f"bending {i + 1}", int(bending[2 * i])) for i in range(min(3, bending.size // 2))]
     twist = np.flatnonzero(share > 0.99)
     if twist.size:
         picks.append(("twist 1", int(twist[0])))
+    return picks
+
+
+DAMPING_SHARE = 0.1
+"""The most numerical damping a step may add to a mode, as a share of the material's (issue 19:
+a tenth, so that what a run shows is the material's damping, not the integrator's)."""
+
+
+def discrete_step_limit(omega: float, material_zeta: float, share: float = DAMPING_SHARE) -> float:
+    """The largest step (s) at which the ``discrete`` integrator adds a mode of angular frequency
+    ``omega`` at most ``share`` x ``material_zeta`` of numerical damping (:func:`discrete_response`,
+    whose damping grows with ``omega h`` from 0 to 1, inverted by bisection); inf when even an
+    infinite step stays under it."""
+    target = share * material_zeta
+    if target >= 1.0:
+        return math.inf
+    lo, hi = 0.0, 1.0
+    while discrete_response(hi, 1.0)[0] <= target:
+        hi *= 2.0
+    for _ in range(80):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if discrete_response(mid, 1.0)[0] <= target else (lo, mid)
+    return lo / float(omega)
+
+
+def damping_step(
+    model: mujoco.MjModel, modes: Modes | None = None, share: float = DAMPING_SHARE
+) -> tuple[float, str]:
+    """The largest ``discrete`` step (s) that keeps the numerical damping of every mode of
+    :func:`mode_picks` at most ``share`` of its material damping, and the label of the mode that
+    sets it. An :class:`InputError` when a mode has no material damping (no step is small enough:
+    the integrator always damps)."""
+    modes = normal_modes(model) if modes is None else modes
+    best, which = math.inf, ""
+    for label, idx in mode_picks(modes):
+        zeta = modes.damping_ratio(model, idx)
+        if not zeta > 0.0:
+            raise InputError(
+                f"{label}: material damping ratio {zeta:g}; the discrete integrator damps every "
+                "mode at any step, so no step keeps its damping at a tenth of the material's "
+                "(give the arm damping, or a timestep in seconds)"
+            )
+        h = discrete_step_limit(float(modes.omega[idx]), zeta, share)
+        if h < best:
+            best, which = h, label
+    return best, which
+
+
+def mode_table(model: mujoco.MjModel, integrator: str, modes: Modes | None = None) -> list[ModeRow]:
+    """The modes of :func:`mode_picks` of a fixed-base arm model, each with its material and
+    numerical damping (``modes``: :func:`normal_modes` of ``model``, computed if not given)."""
+    modes = normal_modes(model) if modes is None else modes
     h = float(model.opt.timestep)
     rows = []
-    for label, idx in picks:
+    for label, idx in mode_picks(modes):
         omega = float(modes.omega[idx])
         zeta, damped = discrete_response(omega, h) if integrator == "discrete" else (None, None)
         mz, mf = measured_response(model, modes, idx)
