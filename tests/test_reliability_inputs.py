@@ -9,6 +9,7 @@ line on stderr and that line holds every expected word.
 from __future__ import annotations
 
 import textwrap
+import tomllib
 from collections.abc import Callable
 from pathlib import Path
 
@@ -208,6 +209,12 @@ FILE_CASES = [
         ["obstacles[0]"],
     ),
     (
+        "path-through-the-enclosure",
+        text(TRACTION.replace("pipe_inner_radius = 0.030", "pipe = false"), "plan", ""),
+        [],
+        ["[environment] enclosure_size", "past the enclosure's +z wall", "allow_collisions"],
+    ),
+    (
         "backbone-wider-than-arm",
         text(TARGETS, "arm.backbone", "radius = 0.02"),
         [],
@@ -359,6 +366,25 @@ def test_every_shipped_scenario_is_within_the_limits() -> None:
         if sc.plan.kind == "replay":  # a recording, no plan: its limits are the file's
             continue
         geometry.check(sc, pipeline.from_scenario(sc))
+
+
+@pytest.mark.slow
+def test_the_enclosure_the_refusal_asks_for_holds_the_run(tmp_path: Path) -> None:
+    """Without its pipe the traction path runs through the default 0.1 m enclosure; at the size
+    the refusal names, the same plan runs without touching the NESF."""
+    import re
+
+    from softsim import pipeline
+    from softsim.checks.geometry import ConsistencyError
+
+    body = TRACTION.replace("pipe_inner_radius = 0.030", "pipe = false")
+    with pytest.raises(ConsistencyError) as err:
+        pipeline.prepare(scenario.from_dict(tomllib.loads(body)))
+    size = re.search(r"enclosure_size at least \[([^\]]*)\]", str(err.value)).group(1)
+    fixed = body.replace("pipe = false", f"pipe = false\nenclosure_size = [{size}]")
+    _, report = pipeline.run_scenario(scenario.from_dict(tomllib.loads(fixed)), progress=False)
+    assert report["status"] == "completed"
+    assert report["nesf_contacts"] == 0 and report["floor_contacts"] == 0
 
 
 def test_allow_collisions_opts_out(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

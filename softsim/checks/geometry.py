@@ -71,6 +71,8 @@ def check(scenario: Scenario, plan: Plan, duration: float | None = None) -> None
                 f"mm arm ([arm] outer_radius {outer!r} m) to pass; expected at least "
                 f"{least:.6g} m ({MARGIN * 1e3:g} mm clearance per side), {optout}"
             )
+    if env.enclosure_walls:
+        _check_enclosure(scenario, plan)
     if env.obstacles:
         length = scenario.arm.total_length
         s = np.linspace(0.0, length, max(2, math.ceil(length / POINT_SPACING) + 1))
@@ -83,6 +85,54 @@ def check(scenario: Scenario, plan: Plan, duration: float | None = None) -> None
                     f"{gap * 1e3:.3g} mm from the arm's surface at the start; expected at least "
                     f"{MARGIN * 1e3:g} mm, {optout}"
                 )
+
+
+PLAN_SAMPLES = 200
+"""Plan samples (evenly spread over the plan) whose planned body is checked against the walls."""
+
+
+def _check_enclosure(scenario: Scenario, plan: Plan) -> None:
+    """The planned body, once past the entry wall, inside the enclosure's side and back walls.
+
+    The enclosure is sized from the pipe and the obstacles, not from the plan: without a pipe a
+    traction path can run through its walls (and the arm then through the floor beyond), which
+    MuJoCo would run as contacts. Refused in one line with the enclosure size that holds it.
+    """
+    env, arm, src = scenario.environment, scenario.arm, scenario.source
+    assert env is not None
+    rows = np.unique(np.linspace(0, len(plan.time) - 1, PLAN_SAMPLES).round().astype(int))
+    length = arm.total_length
+    s = np.linspace(0.0, length, max(2, math.ceil(length / POINT_SPACING) + 1))
+    points = backbone_points(plan.config[rows], plan.depth[rows], arm, s)
+    inside = points[..., 2] > env.wall_thickness
+    if not inside.any():
+        return
+    lo, hi = env.enclosure_bounds
+    clear = arm.outer_radius + MARGIN
+    low = points - (lo + clear)
+    high = (hi - clear) - points
+    low[..., 2] = np.inf  # the entry wall is the hole's business
+    worst = np.where(inside[..., None], np.minimum(low, high), np.inf)
+    k = np.unravel_index(int(np.argmin(worst)), worst.shape)
+    if worst[k] >= 0.0:
+        return
+    q = np.abs(points[inside])
+    now = np.maximum(np.abs(lo), np.abs(hi))
+    need = np.maximum(
+        [2.0 * (q[:, 0].max() + clear), 2.0 * (q[:, 1].max() + clear), q[:, 2].max() + clear],
+        [2.0 * now[0], 2.0 * now[1], now[2]],
+    )
+    axis = "xyz"[k[2]]
+    side = "+" if high[k] < low[k] else "-"
+    wall = hi[k[2]] if side == "+" else lo[k[2]]
+    raise ConsistencyError(
+        f"{src}: [environment] enclosure_size: the planned body's axis reaches {axis} = "
+        f"{points[k[0], k[1], k[2]]:.4g} m at t = {plan.time[rows[k[0]]]:.3g} s, past the "
+        f"enclosure's {side}{axis} wall at {wall:.4g} m less the arm's radius and "
+        f"{MARGIN * 1e3:g} mm; expected an enclosure that holds the path (enclosure_size at "
+        f"least [{', '.join(f'{math.ceil(v * 1e3) / 1e3:g}' for v in need)}] m), a pipe along "
+        "it, or [run] allow_collisions = true"
+    )
 
 
 def _check_arm(scenario: Scenario) -> None:
