@@ -366,9 +366,10 @@ def prepare(
     pert = perturbation if perturbation is not None and not perturbation.is_nominal else None
     plan = from_scenario(scenario)
     geometry.check(scenario, plan, duration)
-    if scenario.physics.timestep == "auto":  # its physics steps, counted now it is chosen
-        chosen = dataclasses.replace(scenario.physics, timestep=auto_timestep(scenario))
-        limits.check_run(scenario.source, scenario.run, chosen, duration)
+    if scenario.physics.timestep == "auto":  # the run's size, checked now its step is chosen
+        chosen = scenario.replace(physics={"timestep": auto_timestep(scenario)})
+        if duration is not None:
+            limits.check_run(chosen.source, chosen.run, chosen.physics, duration, key="--duration")
     if pert is None:
         scene = build_scene(scenario)
     else:

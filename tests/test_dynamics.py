@@ -251,14 +251,21 @@ def test_the_pipe_crossing_at_the_auto_step_meets_its_marks() -> None:
 
 
 def test_the_auto_steps_physics_steps_are_counted_against_the_limit(monkeypatch) -> None:
-    """The run's size is checked with the step "auto" chooses: 16 s (pre-roll included) is 1600
-    steps at 10 ms, under a limit of 2000, and 3200 at the default arm's 5 ms, over it."""
+    """The run's size is checked at the step "auto" chooses. The pipe crossing's plan lasts 14.9 s
+    (+ 1 s pre-roll): 1591 steps at 10 ms and 3183 at the default arm's 5 ms, so a limit of 4000
+    passes both, and a --duration of 20 s (4200 steps at 5 ms) is refused only at "auto"."""
     from softsim import pipeline, scenario
     from softsim.checks import limits
 
-    monkeypatch.setattr(limits, "MAX_PHYSICS_STEPS", 2000)
+    monkeypatch.setattr(limits, "MAX_PHYSICS_STEPS", 4000)
     base = scenario.load("pipe_crossing")
-    pipeline.prepare(base, duration=15.0)
     auto = base.replace(physics={"timestep": "auto"})
-    with pytest.raises(limits.LimitError, match=r"at a 0\.005 s timestep gives 3,200 physics"):
-        pipeline.prepare(auto, duration=15.0)
+    pipeline.prepare(auto)
+    pipeline.prepare(base, duration=20.0)
+    with pytest.raises(
+        limits.LimitError, match=r"--duration: 20.0 s .* 0\.005 s timestep gives 4,2"
+    ):
+        pipeline.prepare(auto, duration=20.0)
+    monkeypatch.setattr(limits, "MAX_PHYSICS_STEPS", 2000)
+    with pytest.raises(limits.LimitError, match=r"\[plan\] traction: .* 0\.005 s timestep gives"):
+        pipeline.prepare(auto)
