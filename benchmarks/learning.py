@@ -1,7 +1,8 @@
 """Learning curves: PPO (Stable-Baselines3) on the environments, success and return against steps.
 
 Run: ``.venv/bin/python benchmarks/learning.py [--runs bending tendons pipe] [--steps 300000]
-[--eval-every 25000] [--episodes 20] [--seed 0] [--out benchmarks/results/learning.md]`` (needs
+[--eval-every 25000] [--episodes 20] [--seed 0] [--curriculum MM,MM_S] [--stack K]
+[--out benchmarks/results/learning.md]`` (needs
 the ``rl`` extra: install ``torch==2.13.0`` first, a CPU build). Each run trains PPO with an MLP
 on the flattened, normalised observations (``FlattenObservation``) of one environment and action
 space, single-threaded, and every ``--eval-every`` environment steps plays ``--episodes`` seeded
@@ -71,6 +72,18 @@ NET = [128, 128]
 LOG_STD_INIT = 0.0
 """Initial log standard deviation of the policy's actions (Stable-Baselines3's default; in shorter
 trial runs -1 and -2 explored too little and were farther from the goals early on)."""
+CURRICULUM: tuple[float, float] | None = None
+"""With a tolerance (m) and a speed (m/s): the training environments' ``success_tolerance`` and
+``success_speed`` start there and shrink geometrically to the environment's own over the first
+:data:`CURRICULUM_SHARE` of the budget (the curriculum knobs of docs/envs.md); the evaluations
+always use the environment's own. The speed matters most: under PPO's exploration noise the tip
+is seldom as slow as 10 mm/s, and in trial runs a curriculum of the tolerance alone trained the
+very same policy as none (no training episode succeeded either way)."""
+CURRICULUM_SHARE = 0.6
+"""Share of the budget over which the curriculum's tolerance shrinks."""
+STACK = 1
+"""Observations the policy sees at once (Gymnasium's ``FrameStackObservation``): with 2 it sees
+how the arm moved over the last tick, which one observation (positions, no velocities) hides."""
 
 
 @dataclass
@@ -96,8 +109,13 @@ class Curve:
 
 
 def make(env_id: str, kwargs: dict[str, Any]) -> gymnasium.Env:
-    """The environment as a learner sees it: flattened observations, ``is_success`` logged."""
-    return gymnasium.wrappers.FlattenObservation(gymnasium.make(env_id, **kwargs))
+    """The environment as a learner sees it: flattened observations (the last :data:`STACK`
+    of them side by side when it is over 1), ``is_success`` logged."""
+    env = gymnasium.wrappers.FlattenObservation(gymnasium.make(env_id, **kwargs))
+    if STACK > 1:
+        env = gymnasium.wrappers.FrameStackObservation(env, STACK)
+        env = gymnasium.wrappers.FlattenObservation(env)
+    return env
 
 
 def evaluate(model: BaseAlgorithm, env: gymnasium.Env, episodes: int) -> tuple[float, float, float]:
@@ -156,12 +174,20 @@ def train(name: str, steps: int, eval_every: int, episodes: int, seed: int) -> C
             flush=True,
         )
 
+    final = (probe.unwrapped.success_tolerance, probe.unwrapped.success_speed)
+    trained = [e.unwrapped for e in vec.venv.envs]
+
     class Every(BaseCallback):
         def __init__(self) -> None:
             super().__init__()
             self.next = eval_every
 
         def _on_step(self) -> bool:
+            if CURRICULUM is not None:
+                done = min(1.0, self.num_timesteps / (CURRICULUM_SHARE * steps))
+                tol, speed = (a * (b / a) ** done for a, b in zip(CURRICULUM, final, strict=True))
+                for e in trained:
+                    e.success_tolerance, e.success_speed = tol, speed
             if self.num_timesteps >= self.next:
                 self.next += eval_every
                 point()
@@ -177,12 +203,20 @@ def train(name: str, steps: int, eval_every: int, episodes: int, seed: int) -> C
     return curve
 
 
-def _setup(runs: dict[str, Any], ppo: dict[str, Any], log_std: float) -> None:
+def _setup(
+    runs: dict[str, Any],
+    ppo: dict[str, Any],
+    log_std: float,
+    curriculum: tuple[float, float] | None,
+    stack: int = 1,
+) -> None:
     """A worker process's settings (what the command line changed in the parent)."""
-    global LOG_STD_INIT
+    global LOG_STD_INIT, CURRICULUM, STACK
     RUNS.update(runs)
     PPO_ARGS.update(ppo)
     LOG_STD_INIT = log_std
+    CURRICULUM = curriculum
+    STACK = stack
 
 
 def _train(job: tuple[str, int, int, int, int]) -> Curve:
@@ -228,10 +262,26 @@ def main() -> None:
     )
     ap.add_argument("--ppo", metavar="JSON", default="{}", help="PPO arguments to change")
     ap.add_argument("--log-std", type=float, default=LOG_STD_INIT, help="log_std_init")
+    ap.add_argument(
+        "--curriculum",
+        metavar="MM,MM_S",
+        help="train with the success tolerance (mm) and speed (mm/s) shrinking from these to the "
+        "environment's own",
+    )
+    ap.add_argument("--stack", type=int, default=STACK, help="observations stacked (frames)")
     args = ap.parse_args()
+    if args.stack < 1:
+        ap.error(f"--stack: expected at least 1, got {args.stack}")
     for run in RUNS.values():
         run[1].update(json.loads(args.env))
-    _setup({}, json.loads(args.ppo), args.log_std)
+    curriculum = None
+    if args.curriculum is not None:
+        try:
+            tol, speed = (1e-3 * float(v) for v in args.curriculum.split(","))
+        except ValueError:
+            ap.error(f"--curriculum: expected MM,MM_S (two numbers), got {args.curriculum!r}")
+        curriculum = (tol, speed)
+    _setup({}, json.loads(args.ppo), args.log_std, curriculum, args.stack)
     import stable_baselines3
     import torch
 
@@ -245,7 +295,7 @@ def main() -> None:
             args.jobs,
             mp_context=context,
             initializer=_setup,
-            initargs=(RUNS, PPO_ARGS, LOG_STD_INIT),
+            initargs=(RUNS, PPO_ARGS, LOG_STD_INIT, CURRICULUM, STACK),
         ) as pool:
             curves = list(pool.map(_train, jobs))
     else:
@@ -259,11 +309,20 @@ def main() -> None:
         f"MuJoCo {mujoco.__version__}, Gymnasium {gymnasium.__version__}, Stable-Baselines3 "
         f"{stable_baselines3.__version__}, PyTorch {torch.__version__}, one thread; load average "
         f"at the start {load:.1f}, at the end {os.getloadavg()[0]:.1f}.\n",
-        f"PPO, MlpPolicy {NET} on `FlattenObservation` of the normalised observations, "
+        f"PPO, MlpPolicy {NET} on `FlattenObservation` of the normalised observations"
+        + (f" (the last {STACK} side by side, `FrameStackObservation`)" if STACK > 1 else "")
+        + ", "
         f"{N_ENVS} environments in one process, reward normalised (`VecNormalize(norm_obs="
         f"False)`), {', '.join(f'{k}={v}' for k, v in PPO_ARGS.items())}, the learning rate "
         f"falling linearly to 0 over the {args.steps} steps, log_std_init={LOG_STD_INIT}; "
-        "training seed "
+        + (
+            ""
+            if CURRICULUM is None
+            else f"training success tolerance and speed from {CURRICULUM[0] * 1e3:g} mm and "
+            f"{CURRICULUM[1] * 1e3:g} mm/s down to the environment's own over the first "
+            f"{CURRICULUM_SHARE:.0%} of the steps (evaluations at the environment's own); "
+        )
+        + "training seed "
         f"{args.seed}. Each point: the deterministic policy on {args.episodes} episodes "
         f"(seeds {EVAL_SEED}..{EVAL_SEED + args.episodes - 1}); wall time since the start of "
         "the run, evaluations included.\n",
