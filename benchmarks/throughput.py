@@ -7,7 +7,8 @@ Run: ``.venv/bin/python benchmarks/throughput.py [--scenarios pipe_crossing] [--
    real-time factor of the whole loop (``realtime_factor``) and of the time spent in MuJoCo's
    stepping calls alone on the same states (``physics_realtime_factor``); their ratio is the
    share of the run that is physics (target >= 0.9 in every single run). The worst of
-   ``--repeat`` runs, beside their median.
+   ``--repeat`` runs, beside their median; then one pipe-crossing run with each stage of the
+   loop timed per control tick, and the ratio the controller's command alone would leave.
 2. The IK-vs-physics benchmark's runs (``benchmarks/ik_vs_physics.py``: every controller, gravity
    on and off, per target) on ``--targets`` random targets, side by side in this process: the
    process pool of ``--workers`` processes (one target per task, as the benchmark runs by
@@ -22,6 +23,7 @@ import argparse
 import os
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -91,6 +93,78 @@ def pool_vs_batch(n: int, workers: int, batch: int, seed: int) -> tuple[float, f
     return t1 - t0, t2 - t1, float(diff), len(pool)
 
 
+STAGES = (
+    ("controller command", "command"),
+    ("measurement (Measurer)", "measure"),
+    ("recording (Recorder.take)", "record"),
+    ("range check", "range"),
+    ("stability check", "instability"),
+    ("contacts read", "contacts"),
+    ("stepper around mj_step", "stepper"),
+)
+"""The run loop's stages timed per control tick, each a label and a key of :func:`loop_stages`."""
+
+
+def loop_stages(name: str) -> tuple[list[str], float]:
+    """Markdown rows of one run's time per control tick in each stage of the loop (us), and the
+    ratio the loop would reach with only the physics and the controller's command left.
+
+    Each stage is wrapped in a timer (about 0.3 us per call of its own, counted in the stage);
+    the physics is the runner's own sum over MuJoCo's stepping calls.
+    """
+    from softsim.sim import runner
+
+    sc = scenario.load(name)
+    plan, scene, ctrl = from_scenario(sc), build_scene(sc), controller_for(sc)
+    spent = dict.fromkeys([k for _, k in STAGES], 0.0)
+    clock = time.perf_counter
+
+    def timed(key: str, fn: Callable[..., object]) -> Callable[..., object]:
+        def wrapper(*args: object, **kwargs: object) -> object:
+            t0 = clock()
+            out = fn(*args, **kwargs)
+            spent[key] += clock() - t0
+            return out
+
+        return wrapper
+
+    saved = {
+        "Measurer": runner.Measurer.__call__,
+        "Recorder": runner.Recorder.take,
+        "RangeCheck": runner.RangeCheck.__call__,
+        "Stepper": runner.Stepper.step,
+        "instability": runner.instability,
+        "contacts": runner._collect_contacts,
+        "command": ctrl.command,
+    }
+    try:
+        runner.Measurer.__call__ = timed("measure", saved["Measurer"])
+        runner.Recorder.take = timed("record", saved["Recorder"])
+        runner.RangeCheck.__call__ = timed("range", saved["RangeCheck"])
+        runner.Stepper.step = timed("stepper", saved["Stepper"])
+        runner.instability = timed("instability", saved["instability"])
+        runner._collect_contacts = timed("contacts", saved["contacts"])
+        ctrl.command = timed("command", saved["command"])
+        traj = run(scene, plan, ctrl, progress=False, scenario=sc, preroll=sc.run.preroll)
+    finally:
+        runner.Measurer.__call__ = saved["Measurer"]
+        runner.Recorder.take = saved["Recorder"]
+        runner.RangeCheck.__call__ = saved["RangeCheck"]
+        runner.Stepper.step = saved["Stepper"]
+        runner.instability = saved["instability"]
+        runner._collect_contacts = saved["contacts"]
+    ticks = round((traj.meta["sim_time_s"] + traj.meta["preroll_s"]) * traj.meta["control_rate"])
+    physics = traj.meta["physics_time_s"]
+    spent["stepper"] -= physics
+    wall = traj.meta["wall_time_s"]
+    rest = wall - physics - sum(spent.values())
+    rows = [f"| MuJoCo's stepping calls (physics) | {physics / ticks * 1e6:.1f} |"]
+    rows += [f"| {label} | {spent[key] / ticks * 1e6:.1f} |" for label, key in STAGES]
+    rows.append(f"| the loop itself (the rest) | {rest / ticks * 1e6:.1f} |")
+    rows.append(f"| **whole tick** | **{wall / ticks * 1e6:.1f}** |")
+    return rows, physics / (physics + spent["command"])
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scenarios", default="pipe_crossing,paper_targets")
@@ -118,6 +192,17 @@ def main() -> None:
     ]
     print("\n".join(lines), flush=True)
     lines += loop_split([s for s in args.scenarios.split(",") if s], args.repeat)
+    stage_rows, ceiling = loop_stages("pipe_crossing")
+    lines += [
+        "\n### Where a tick of the pipe crossing goes\n",
+        "One more run of `pipe_crossing` with each stage of the loop timed (us per control tick of "
+        "two physics steps). With every stage but the controller's command gone, the ratio would "
+        f"be {ceiling:.3f}: the closed loop's own arithmetic alone keeps a Python loop under the "
+        "target on this scene.\n",
+        "| stage | us per tick |",
+        "|---|---|",
+        *stage_rows,
+    ]
     batch = args.batch or args.targets + 3
     pool_s, batch_s, diff, nrows = pool_vs_batch(args.targets, args.workers, batch, args.seed)
     ratio = pool_s / batch_s

@@ -162,7 +162,7 @@ def run_batched(
             reasons.add(why)
             continue
         ready.append((variant, task, got))
-    groups: dict[tuple[Any, ...], list[tuple[Variant, Task, pipeline.Prepared]]] = {}
+    groups: dict[tuple[object, ...], list[tuple[Variant, Task, pipeline.Prepared]]] = {}
     for item in ready:
         sc, ctrl = item[2].scenario, item[2].controller
         m = item[2].scene.model
