@@ -379,12 +379,13 @@ def test_scenes_are_built_with_only_what_the_scenario_uses() -> None:
 
 
 def test_a_run_that_reaches_the_floor_says_so() -> None:
-    """The pipe crossing without its pipe: nothing guides the arm past the wall and it reaches
-    the scene's floor, which the report now counts (arm-floor contact records, as MuJoCo made
-    them); the shipped run, guided by its pipe, makes none."""
+    """The pipe crossing without its pipe: its path runs through the default enclosure's walls
+    (refused unless ``allow_collisions`` asks for it) and the arm reaches the scene's floor,
+    which the report counts (arm-floor contact records, as MuJoCo made them); the shipped run,
+    guided by its pipe, makes none."""
     sc = scenario.load("pipe_crossing")
     _, shipped = run_scenario(sc.replace(run={"duration": 1.0}), progress=False)
     assert shipped["floor_contacts"] == 0
-    bare = sc.replace(environment={"pipe": False})
+    bare = sc.replace(environment={"pipe": False}, run={"allow_collisions": True})
     traj, rep = run_scenario(bare, progress=False)
     assert rep["floor_contacts"] == traj.meta["floor_contacts"] > 0
