@@ -69,10 +69,10 @@ N_ENVS = 4
 """Environments stepped in turn in one process (``DummyVecEnv``): one core per run."""
 NET = [128, 128]
 """Hidden layers of the policy's and the value function's MLPs."""
-LOG_STD_INIT = 0.0
-"""Initial log standard deviation of the policy's actions (Stable-Baselines3's default; in shorter
-trial runs -1 and -2 explored too little and were farther from the goals early on)."""
-CURRICULUM: tuple[float, float] | None = None
+LOG_STD_INIT = -1.0
+"""Initial log standard deviation of the policy's actions (Stable-Baselines3's default is 0: with
+the curriculum below, -1 settled the tip on more goals; see docs/envs.md)."""
+CURRICULUM: tuple[float, float] | None = (0.02, 1.0)
 """With a tolerance (m) and a speed (m/s): the training environments' ``success_tolerance`` and
 ``success_speed`` start there and shrink geometrically to the environment's own over the first
 :data:`CURRICULUM_SHARE` of the budget (the curriculum knobs of docs/envs.md); the evaluations
@@ -81,7 +81,7 @@ is seldom as slow as 10 mm/s, and in trial runs a curriculum of the tolerance al
 very same policy as none (no training episode succeeded either way)."""
 CURRICULUM_SHARE = 0.6
 """Share of the budget over which the curriculum's tolerance shrinks."""
-STACK = 1
+STACK = 2
 """Observations the policy sees at once (Gymnasium's ``FrameStackObservation``): with 2 it sees
 how the arm moved over the last tick, which one observation (positions, no velocities) hides."""
 
@@ -265,8 +265,9 @@ def main() -> None:
     ap.add_argument(
         "--curriculum",
         metavar="MM,MM_S",
+        default="20,1000",
         help="train with the success tolerance (mm) and speed (mm/s) shrinking from these to the "
-        "environment's own",
+        "environment's own ('none': the environment's own throughout)",
     )
     ap.add_argument("--stack", type=int, default=STACK, help="observations stacked (frames)")
     args = ap.parse_args()
@@ -275,7 +276,7 @@ def main() -> None:
     for run in RUNS.values():
         run[1].update(json.loads(args.env))
     curriculum = None
-    if args.curriculum is not None:
+    if args.curriculum != "none":
         try:
             tol, speed = (1e-3 * float(v) for v in args.curriculum.split(","))
         except ValueError:

@@ -1,12 +1,10 @@
 """Train PPO (Stable-Baselines3) to reach targets with bending-vector actions, then record one.
 
 Run: ``.venv/bin/python examples/train_ppo.py [--steps 300000] [--out results/ppo]`` after
-``.venv/bin/pip install torch==2.13.0 && .venv/bin/pip install -e ".[rl]"`` (the CPU build of
-torch first). It trains on ``softsim/TargetReach-v0`` with ``actions="bending"`` (its observations
-are normalised already), saves the model, plays 20 seeded episodes with the deterministic policy
-and saves the first as a trajectory that ``softsim render``, ``softsim view`` and
-``softsim.metrics.report`` take. ``benchmarks/learning.py`` draws the learning curve of this
-recipe (``benchmarks/results/learning.md``).
+``.venv/bin/pip install torch==2.13.0 && .venv/bin/pip install -e ".[rl]"`` (CPU torch first).
+It trains on ``softsim/TargetReach-v0`` with ``actions="bending"``, saves the model, plays 20
+seeded episodes and saves the first as a trajectory (``softsim render``, ``softsim view``).
+``benchmarks/learning.py`` draws this recipe's curve (``benchmarks/results/learning.md``).
 """
 
 from __future__ import annotations
@@ -20,6 +18,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import gymnasium
 import torch
 from stable_baselines3 import PPO
+from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.vec_env import VecNormalize
 
@@ -30,8 +29,25 @@ KWARGS = {"actions": "bending"}
 
 
 def make() -> gymnasium.Env:
-    """The environment with its dict observation flattened in the documented order."""
-    return gymnasium.wrappers.FlattenObservation(gymnasium.make(ENV_ID, **KWARGS))
+    """The dict observation flattened in the documented order, the last two side by side (one
+    holds positions only: two show how the arm moves)."""
+    env = gymnasium.wrappers.FlattenObservation(gymnasium.make(ENV_ID, **KWARGS))
+    return gymnasium.wrappers.FlattenObservation(gymnasium.wrappers.FrameStackObservation(env, 2))
+
+
+class Curriculum(BaseCallback):
+    """Success tolerance and speed from 20 mm and 1 m/s down to the task's 2 mm and 10 mm/s over
+    60% of the budget: under exploration noise the tip is never slow enough to succeed."""
+
+    def __init__(self, steps: int) -> None:
+        super().__init__()
+        self.span = 0.6 * steps
+
+    def _on_step(self) -> bool:
+        f = 10.0 ** (2.0 * (1.0 - min(1.0, self.num_timesteps / self.span)))  # 100 -> 1
+        for e in self.training_env.venv.envs:
+            e.unwrapped.success_tolerance, e.unwrapped.success_speed = 2e-3 * f**0.5, 0.01 * f
+        return True
 
 
 def main() -> None:
@@ -43,20 +59,13 @@ def main() -> None:
     torch.set_num_threads(1)  # small networks: one core each is fastest
     vec = make_vec_env(make, n_envs=4, seed=args.seed)
     vec = VecNormalize(vec, norm_obs=False, norm_reward=True)  # rewards scaled, obs already are
-    model = PPO(
-        "MlpPolicy",
-        vec,
-        n_steps=512,
-        batch_size=256,
-        learning_rate=lambda remaining: 1e-3 * remaining,  # to 0 at the end of the budget
-        policy_kwargs={"net_arch": [128, 128]},
-        seed=args.seed,
-        verbose=1,
-    )
-    model.learn(total_timesteps=args.steps)
+    model = PPO(  # the learning rate falls to 0 at the end of the budget
+        "MlpPolicy", vec, n_steps=512, batch_size=256, learning_rate=lambda left: 1e-3 * left,
+        policy_kwargs={"net_arch": [128, 128], "log_std_init": -1.0}, seed=args.seed, verbose=1,
+    )  # fmt: skip
+    model.learn(total_timesteps=args.steps, callback=Curriculum(args.steps))
     args.out.mkdir(parents=True, exist_ok=True)
     model.save(args.out / "model.zip")
-
     env = make()
     episodes = [softsim.envs.record(env, model, seed=10_000 + k) for k in range(20)]
     wins = sum(t.meta["success"] for t in episodes)
