@@ -128,31 +128,23 @@ def loop_stages(name: str) -> tuple[list[str], float]:
 
         return wrapper
 
-    saved = {
-        "Measurer": runner.Measurer.__call__,
-        "Recorder": runner.Recorder.take,
-        "RangeCheck": runner.RangeCheck.__call__,
-        "Stepper": runner.Stepper.step,
-        "instability": runner.instability,
-        "contacts": runner._collect_contacts,
-        "command": ctrl.command,
-    }
+    wrapped = [  # (owner, attribute, stage key); the controller's own command on the instance
+        (runner.Measurer, "__call__", "measure"),
+        (runner.Recorder, "take", "record"),
+        (runner.RangeCheck, "__call__", "range"),
+        (runner.Stepper, "step", "stepper"),
+        (runner, "instability", "instability"),
+        (runner, "_collect_contacts", "contacts"),
+    ]
+    saved = [(owner, attr, getattr(owner, attr)) for owner, attr, _ in wrapped]
     try:
-        runner.Measurer.__call__ = timed("measure", saved["Measurer"])
-        runner.Recorder.take = timed("record", saved["Recorder"])
-        runner.RangeCheck.__call__ = timed("range", saved["RangeCheck"])
-        runner.Stepper.step = timed("stepper", saved["Stepper"])
-        runner.instability = timed("instability", saved["instability"])
-        runner._collect_contacts = timed("contacts", saved["contacts"])
-        ctrl.command = timed("command", saved["command"])
+        for owner, attr, key in wrapped:
+            setattr(owner, attr, timed(key, getattr(owner, attr)))
+        ctrl.command = timed("command", ctrl.command)
         traj = run(scene, plan, ctrl, progress=False, scenario=sc, preroll=sc.run.preroll)
     finally:
-        runner.Measurer.__call__ = saved["Measurer"]
-        runner.Recorder.take = saved["Recorder"]
-        runner.RangeCheck.__call__ = saved["RangeCheck"]
-        runner.Stepper.step = saved["Stepper"]
-        runner.instability = saved["instability"]
-        runner._collect_contacts = saved["contacts"]
+        for owner, attr, fn in saved:
+            setattr(owner, attr, fn)
     ticks = round((traj.meta["sim_time_s"] + traj.meta["preroll_s"]) * traj.meta["control_rate"])
     physics = traj.meta["physics_time_s"]
     spent["stepper"] -= physics

@@ -187,14 +187,20 @@ def auto_timestep(scenario: Scenario) -> float:
         limit, mode = _damping_step(scenario.arm)
     except InputError as exc:
         raise ScenarioError(f"{where}: {exc}") from None
-    tick = 1.0 / float(scenario.control.rate)
-    step = tick / math.ceil(tick / min(limit, DEFAULT_TIMESTEP) - 1e-9)
+    step = tick_step(limit, scenario.control.rate)
     if step <= 1e-5:
         raise ScenarioError(
             f"{where}: the arm's {mode} mode needs a step of {limit:.3g} s or less, under the "
             "1e-5 s a scenario file may ask for (stiffen or damp the arm, or give a timestep)"
         )
     return step
+
+
+def tick_step(limit: float, rate: float) -> float:
+    """The largest step (s) at most ``limit`` (and the builders' default) that divides the control
+    tick ``1 / rate`` into whole steps."""
+    tick = 1.0 / float(rate)
+    return tick / math.ceil(tick / min(limit, DEFAULT_TIMESTEP) - 1e-9)
 
 
 @functools.lru_cache(maxsize=16)

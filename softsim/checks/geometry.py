@@ -25,6 +25,7 @@ from softsim.plan import Plan, backbone_points
 from softsim.scenario import ScenarioError
 
 if TYPE_CHECKING:
+    from softsim.design import ArmDesign
     from softsim.scenario import Scenario
 
 MARGIN = 0.5e-3
@@ -74,9 +75,9 @@ def check(scenario: Scenario, plan: Plan, duration: float | None = None) -> None
     if env.enclosure_walls:
         _check_enclosure(scenario, plan)
     if env.obstacles:
-        length = scenario.arm.total_length
-        s = np.linspace(0.0, length, max(2, math.ceil(length / POINT_SPACING) + 1))
-        points = backbone_points(plan.config[:1], plan.depth[:1], scenario.arm, s)[0]
+        points = backbone_points(
+            plan.config[:1], plan.depth[:1], scenario.arm, _arclengths(scenario.arm)
+        )[0]
         for i, ob in enumerate(env.obstacles):
             gap = float(np.min(ob.distance(points))) - outer
             if gap < MARGIN:
@@ -85,6 +86,12 @@ def check(scenario: Scenario, plan: Plan, duration: float | None = None) -> None
                     f"{gap * 1e3:.3g} mm from the arm's surface at the start; expected at least "
                     f"{MARGIN * 1e3:g} mm, {optout}"
                 )
+
+
+def _arclengths(arm: ArmDesign) -> np.ndarray:
+    """Arc lengths from the base to the tip, :data:`POINT_SPACING` apart or closer."""
+    length = arm.total_length
+    return np.linspace(0.0, length, max(2, math.ceil(length / POINT_SPACING) + 1))
 
 
 PLAN_SAMPLES = 200
@@ -101,9 +108,7 @@ def _check_enclosure(scenario: Scenario, plan: Plan) -> None:
     env, arm, src = scenario.environment, scenario.arm, scenario.source
     assert env is not None
     rows = np.unique(np.linspace(0, len(plan.time) - 1, PLAN_SAMPLES).round().astype(int))
-    length = arm.total_length
-    s = np.linspace(0.0, length, max(2, math.ceil(length / POINT_SPACING) + 1))
-    points = backbone_points(plan.config[rows], plan.depth[rows], arm, s)
+    points = backbone_points(plan.config[rows], plan.depth[rows], arm, _arclengths(arm))
     inside = points[..., 2] > env.wall_thickness
     if not inside.any():
         return

@@ -25,7 +25,7 @@ def _report(name: str) -> int:
     from softsim import scenario as scenario_module
     from softsim.errors import InputError
     from softsim.mjcf import arm_spec
-    from softsim.pipeline import auto_timestep, model_options
+    from softsim.pipeline import model_options, tick_step
     from softsim.sim.modes import damping_step, mode_table, normal_modes
 
     sc = scenario_module.load(name)
@@ -67,7 +67,7 @@ def _report(name: str) -> int:
         f"under ({mode} sets it)"
     )
     if sc.physics.integrator in (None, "discrete"):
-        chosen = auto_timestep(sc.replace(physics={"timestep": "auto"}))
+        chosen = tick_step(limit, sc.control.rate)
         line += (
             f'; [physics] timestep = "auto" takes {chosen * 1e3:.3g} ms, the largest that divides '
             f"the {1e3 / sc.control.rate:g} ms control tick"
