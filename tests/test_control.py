@@ -113,3 +113,28 @@ def test_the_scenario_offers_exactly_the_controllers_there_are() -> None:
     assert scenario.DEFAULT_CONTROLLER == control.DEFAULT_CONTROLLER
     for name in control.CONTROLLERS:
         assert control.make(name).name == name
+
+
+def test_the_tick_interpolation_is_a_search_of_the_plan_times() -> None:
+    """The controllers' remembered sample (ticks come in order) gives what a fresh search of
+    the times gives, for ticks in order, backwards, repeated, outside the plan and at a
+    repeated time (a zero-length span)."""
+    times = np.array([0.0, 0.5, 0.5, 1.25, 2.0, 4.0])
+
+    def searched(t: float) -> tuple[int, float]:
+        i = int(np.searchsorted(times, t, side="right")) - 1
+        if i < 0:
+            return 0, 0.0
+        if i >= times.size - 1:
+            return times.size - 1, 0.0
+        span = times[i + 1] - times[i]
+        return i, (t - times[i]) / span if span > 0.0 else 0.0
+
+    ctrl = control.Controller()
+    ctrl._t = times
+    rng = np.random.default_rng(0)
+    ticks = [*np.arange(-0.2, 4.5, 0.05), 4.0, 0.5, 0.5, -1.0, 2.0, *rng.uniform(-1, 5, 200)]
+    for t in ticks:
+        assert ctrl._interp(float(t)) == searched(float(t)), t
+    ctrl._t = times[:3] * 2.0  # a controller's new times are searched, not the old ones
+    assert ctrl._interp(0.75) == (0, 0.75)

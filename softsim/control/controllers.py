@@ -10,6 +10,7 @@ loader, ``softsim run --controller``, the benchmarks and the batch runner read :
 
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass
 
@@ -178,14 +179,27 @@ class Controller:
         raise NotImplementedError
 
     def _interp(self, t: float) -> tuple[int, float]:
+        """The last plan sample at or before ``t`` and the fraction of the way to the next one
+        (0 before the plan's start and at or after its end).
+
+        Ticks come in order, so the sample found last time is tried first, against the plan's
+        times as Python floats: the same sample and fraction as a search of the array, at a
+        fraction of a NumPy call's cost (the run loop asks every tick).
+        """
         times = self._t
-        i = int(np.searchsorted(times, t, side="right")) - 1
-        if i < 0:
-            return 0, 0.0
-        if i >= times.size - 1:
-            return times.size - 1, 0.0
-        span = times[i + 1] - times[i]
-        return i, (t - times[i]) / span if span > 0.0 else 0.0
+        if getattr(self, "_times_of", None) is not times:  # prepared, or a subclass's new times
+            self._times_of, self._times, self._hint = times, times.tolist(), 0
+        tl, i = self._times, self._hint
+        last = len(tl) - 1
+        if not (tl[i] <= t and (i == last or t < tl[i + 1])):
+            i = bisect.bisect_right(tl, t) - 1
+            if i < 0:
+                return 0, 0.0
+            self._hint = i
+        if i >= last:
+            return last, 0.0
+        span = tl[i + 1] - tl[i]
+        return i, (t - tl[i]) / span if span > 0.0 else 0.0
 
     @staticmethod
     def _lerp(arr: np.ndarray, i: int, a: float) -> np.ndarray:
@@ -194,14 +208,19 @@ class Controller:
         return arr[i] + a * (arr[i + 1] - arr[i])
 
     def _to_ctrl(self, dl: np.ndarray) -> np.ndarray:
+        """Length commands for tendon length changes ``dl``, inside the servos' ranges (np.clip's
+        bounds as np.maximum then np.minimum: the same numbers at a third of the cost)."""
         sc = self.scene
-        return np.clip(sc.rest_lengths + dl, sc.ctrl_range[:, 0], sc.ctrl_range[:, 1])
+        rng = sc.ctrl_range
+        return np.minimum(np.maximum(sc.rest_lengths + dl, rng[:, 0]), rng[:, 1])
 
     def _slide_ctrl(self, value: float) -> float | None:
+        """The slide command inside the slide's range (None when the slide is locked)."""
         sc = self.scene
         if sc.slide_locked:
             return None
-        return float(np.clip(value, sc.slide_range[0], sc.slide_range[1]))
+        lo, hi = sc.slide_range
+        return float(min(max(value, lo), hi))
 
     def command(self, t: float, measurement: Measurement | None = None) -> Command:
         """Commands at time t."""

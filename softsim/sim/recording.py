@@ -96,8 +96,8 @@ class Recorder:
         b["qvel"][j] = data.qvel
         np.take(data.xpos, self.bodies, axis=0, out=b["xpos"][j])
         b["bending"][j] = meas.bending
-        b["tlen"][j] = data.ten_length[self.tendons]
-        np.negative(data.actuator_force[self.acts], out=b["tten"][j])
+        b["tlen"][j] = meas.tendon_length
+        b["tten"][j] = meas.tendon_tension
         b["tcmd"][j] = data.ctrl[self.acts]
         b["ins"][j] = meas.insertion
         if clean:

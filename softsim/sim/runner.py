@@ -71,13 +71,19 @@ class Measurer:
     """:func:`measure` for one scene, its indices and frame resolved once.
 
     The run loop calls it every tick, so it keeps to few NumPy calls: the entry-plane crossing is
-    searched in a Python list of the 31 heights rather than by array masks. The numbers are those
-    of the array formulation, bit for bit (the same floating-point operations in the same order).
+    searched in a Python list of the 31 heights rather than by array masks, and a hole frame whose
+    rotation only flips axes (the shipped scenes': the arm hangs down into the hole) is applied
+    as a sign per axis instead of a matrix product. The numbers are those of the array
+    formulation (the products by 0 and +-1 are exact, so only the sign of an exact zero can
+    differ).
     """
 
     def __init__(self, scene: Scene) -> None:
         h = scene.hole_from_world
         self.rot, self.rot_t, self.shift = h[:3, :3], h[:3, :3].T, h[:3, 3]
+        diag = np.diag(self.rot).copy()
+        flips = np.array_equal(self.rot, np.diag(diag)) and bool(np.all(np.abs(diag) == 1.0))
+        self.sign = diag if flips else None
         self.ends = scene.segment_end_bodies
         self.bodies = scene.backbone_bodies
         self.tip = scene.tip_site
@@ -89,18 +95,18 @@ class Measurer:
     def __call__(self, data: mujoco.MjData) -> Measurement:
         """The measurement of ``data`` as ``mj_step`` left it."""
         bending = _bending(data.xmat[self.ends].reshape(-1, 3, 3))
-        tip = data.site_xpos[self.tip] @ self.rot_t + self.shift
         ins = 0.0 if self.slide is None else float(data.qpos[self.slide])
+        sign, shift = self.sign, self.shift
+        axis_world = data.site_xmat[self.tip][2::3]  # the tip frame's z axis (third column)
+        if sign is not None:
+            tip = data.site_xpos[self.tip] * sign + shift
+            axis = axis_world * sign
+        else:
+            tip = data.site_xpos[self.tip] @ self.rot_t + shift
+            axis = self.rot @ axis_world
         entry = None
         if self.hole:
-            body = data.xpos[self.bodies] @ self.rot_t + self.shift
-            z = body[:, 2].tolist()
-            for j in range(len(z) - 1):
-                if z[j] < 0.0 and z[j + 1] >= 0.0:
-                    f = -z[j] / (z[j + 1] - z[j])
-                    entry = body[j, :2] + f * (body[j + 1, :2] - body[j, :2])
-                    break
-        axis = self.rot @ data.site_xmat[self.tip].reshape(3, 3)[:, 2]
+            entry = self._entry(data.xpos[self.bodies])
         return Measurement(
             tip=tip,
             bending=bending,
@@ -110,6 +116,28 @@ class Measurer:
             tendon_length=data.ten_length[self.tendons].copy(),
             tendon_tension=-data.actuator_force[self.acts],
         )
+
+    def _entry(self, xpos: np.ndarray) -> np.ndarray | None:
+        """(x, y) in the hole frame where the backbone (bodies at world ``xpos``) first crosses
+        the entry plane z = 0 going towards the tip, None if it does not."""
+        sign, shift = self.sign, self.shift
+        if sign is None:
+            body = xpos @ self.rot_t + shift
+            z = body[:, 2].tolist()
+        else:
+            z = (xpos[:, 2] * sign[2] + shift[2]).tolist()
+        for j in range(len(z) - 1):
+            if z[j] < 0.0 and z[j + 1] >= 0.0:
+                f = -z[j] / (z[j + 1] - z[j])
+                if sign is None:
+                    a, b = body[j, :2], body[j + 1, :2]
+                    return a + f * (b - a)
+                # the two bodies' (x, y) in Python floats: the same operations as on arrays
+                (sx, sy), (hx, hy) = sign[:2].tolist(), shift[:2].tolist()
+                (ax, ay, _), (bx, by, _) = xpos[j : j + 2].tolist()
+                ax, ay, bx, by = ax * sx + hx, ay * sy + hy, bx * sx + hx, by * sy + hy
+                return np.array([ax + f * (bx - ax), ay + f * (by - ay)])
+        return None
 
 
 def _bending(rot: np.ndarray) -> np.ndarray:
@@ -152,9 +180,11 @@ class Stepper:
         self.ramp = (np.arange(nstep) * float(m.opt.timestep))[:, None]
         self.acts = as_slice(scene.tendon_actuators)
         self.slide = scene.slide_actuator
-        self.lo, self.hi = m.actuator_ctrlrange[:, 0], m.actuator_ctrlrange[:, 1]
-        self.limited = m.actuator_ctrllimited.astype(bool)
-        self.any_limited = bool(self.limited.any())
+        # MuJoCo's clamp of a limited actuator's control; an unlimited one's bounds are infinite
+        limited = m.actuator_ctrllimited.astype(bool)
+        self.lo = np.where(limited, m.actuator_ctrlrange[:, 0], -np.inf)
+        self.hi = np.where(limited, m.actuator_ctrlrange[:, 1], np.inf)
+        self.any_limited = bool(limited.any())
         self.physics_s = 0.0
 
     def step(self, data: mujoco.MjData, cmd: Command) -> None:
@@ -172,7 +202,8 @@ class Stepper:
         if cmd.slide is not None and cmd.slide_rate:
             rows[:, self.slide] += self.ramp[:, 0] * cmd.slide_rate
         if self.any_limited:
-            np.copyto(rows, np.clip(rows, self.lo, self.hi), where=self.limited)
+            np.maximum(rows, self.lo, out=rows)
+            np.minimum(rows, self.hi, out=rows)
         model, ctrl, mj_step = self.model, data.ctrl, mujoco.mj_step
         t0 = clock()
         for row in rows:
@@ -209,7 +240,7 @@ class RangeCheck:
     def __call__(self, t: float, cmd: Command) -> None:
         """Check one tick's command (``t``: plan time, s)."""
         tendons = cmd.tendons
-        inside = bool(np.all(tendons >= self.lo) and np.all(tendons <= self.hi))
+        inside = bool((tendons >= self.lo).all() and (tendons <= self.hi).all())
         slide_ok = True
         if self.slide is not None and cmd.slide is not None:
             slide_ok = self.slide[0] <= cmd.slide <= self.slide[1]
@@ -320,7 +351,7 @@ def instability(data: mujoco.MjData, baseline: np.ndarray) -> str | None:
     first of :data:`INSTABILITY_WARNINGS` raised again, or a NaN in the accelerations; None if
     neither. The one test the runner, the batch's worlds, the viewer and the environments share."""
     counts = data.warning.number[_WARNING_INDEX]
-    if np.array_equal(counts, baseline) and np.isfinite(data.qacc).all():
+    if (counts == baseline).all() and np.isfinite(data.qacc).all():
         return None
     new = [w for w, x, y in zip(INSTABILITY_WARNINGS, counts, baseline, strict=True) if x > y]
     return new[0].name if new else "NaN in the state"

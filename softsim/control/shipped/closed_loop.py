@@ -102,6 +102,24 @@ class ClosedLoop(Compensated):
         self._own_mode: SensingMode | None = None
         if scene.hole and not scene.slide_locked:
             self._prepare_entry(plan, jac, weights)
+        self._tick_tables()
+
+    def _tick_tables(self) -> None:
+        """The plan tables a tick interpolates, side by side in one table with its differences
+        between samples (one interpolation per tick instead of four), the entry targets' finite
+        flags and the slide rates as Python values, and the correction's bounds: what
+        :meth:`command` reads each tick, every number the same as from the separate tables."""
+        sc = self.scene
+        nj = self.z.size
+        ff = self._dl if sc.actuator == "length" else self._force
+        parts = [self._tip_ref, self._ref, ff, self._slide[:, None]]
+        table = np.concatenate([np.asarray(q, float).reshape(self._t.size, -1) for q in parts], 1)
+        self._table, self._table_step = table, table[1:] - table[:-1]
+        self._cols = (3 + nj, 3 + nj + ff.reshape(self._t.size, -1).shape[1])
+        self._entry_ok = None if self._entry is None else np.isfinite(self._entry).all(1).tolist()
+        self._slide_rates = self._slide_rate.tolist()
+        self._low = -self._limit
+        self._step_scale = self._dt * self._scale
 
     def _prepare_entry(self, plan: Plan, jac: np.ndarray, weights: np.ndarray) -> None:
         """Second task: the body where it crosses the entry plane stays where the plan has it.
@@ -182,44 +200,48 @@ class ClosedLoop(Compensated):
         g = self.gains
         sc = self.scene
         nw = self._nw
+        table = self._table
+        if a == 0.0 or i + 1 >= table.shape[0]:
+            row = table[i]
+        else:
+            row = table[i] + a * self._table_step[i]
+        c_ref, c_ff = self._cols  # the table's columns: tip, reference, feed-forward, slide
+        slide_ref = float(row[c_ff])
         if measurement is not None and (measurement.tip is None or measurement.bending is None):
             measurement = self._estimate(measurement, i, a)
         if measurement is not None:
-            e_tip = self._lerp(self._tip_ref, i, a) - measurement.tip
-            meas = measurement.bending.reshape(-1)
+            e_tip = row[:3] - measurement.tip
+            e_shape = np.empty(c_ref - 3)
+            e_shape[:nw] = row[3 : 3 + nw] - measurement.bending.reshape(-1)
             if not sc.slide_locked:
-                meas = np.append(meas, measurement.insertion)
-            e_shape = self._lerp(self._ref, i, a) - meas
+                e_shape[nw] = row[3 + nw] - measurement.insertion
             e_entry = None
-            if self._entry is not None and measurement.entry is not None:
-                target = self._entry[i]
-                if np.all(np.isfinite(target)):
-                    e_entry = target - measurement.entry
+            if self._entry is not None and measurement.entry is not None and self._entry_ok[i]:
+                e_entry = self._entry[i] - measurement.entry
             if g.error_filter > 0.0:
                 e_tip, e_shape, e_entry = self._filter(e_tip, e_shape, e_entry)
             step = g.tip_gain * (self._pinv[i] @ e_tip) + g.shape_gain * (self._null[i] @ e_shape)
             if e_entry is not None:
                 step = step + g.entry_gain * (self._entry_pinv[i] @ e_entry)
-            z = np.clip(self.z + self._dt * self._scale * step, -self._limit, self._limit)
+            # np.clip's bounds as np.maximum then np.minimum: the same numbers, a third the cost
+            z = np.minimum(np.maximum(self.z + self._step_scale * step, self._low), self._limit)
             if not sc.slide_locked:
                 # anti-windup: no integration that pushes the slide command past its range
-                u = float(self._lerp(self._slide, i, a)) + z[nw]
+                u = slide_ref + z[nw]
                 lo, hi = sc.slide_range
                 if (u < lo and step[nw] < 0.0) or (u > hi and step[nw] > 0.0):
                     z[nw] = self.z[nw]
             self.z = z
         slide = None
         if not sc.slide_locked:
-            slide = self._slide_ctrl(float(self._lerp(self._slide, i, a)) + self.z[nw])
+            slide = self._slide_ctrl(slide_ref + self.z[nw])
         zw = self.z[:nw]
         if sc.actuator == "length":
-            dl = self._lerp(self._dl, i, a) + self._a @ zw
-            return Command(slide, self._to_ctrl(dl), self._dl_rate[i], float(self._slide_rate[i]))
-        force = self._lerp(self._force, i, a) + stiffness_diagonal(sc.design) * zw
+            dl = row[c_ref:c_ff] + self._a @ zw
+            return Command(slide, self._to_ctrl(dl), self._dl_rate[i], self._slide_rates[i])
+        force = row[c_ref:c_ff] + stiffness_diagonal(sc.design) * zw
         tension = static_tensions(self._jl[i], force, g.pretension)
-        return Command(
-            slide, self._tension_ctrl(tension), self._tff_rate[i], float(self._slide_rate[i])
-        )
+        return Command(slide, self._tension_ctrl(tension), self._tff_rate[i], self._slide_rates[i])
 
 
 class ClosedLoopBatch(PlanBatch):
