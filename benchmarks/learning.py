@@ -81,6 +81,13 @@ is seldom as slow as 10 mm/s, and in trial runs a curriculum of the tolerance al
 very same policy as none (no training episode succeeded either way)."""
 CURRICULUM_SHARE = 0.6
 """Share of the budget over which the curriculum's tolerance shrinks."""
+MARGIN = 1.0
+"""The training environments' success thresholds end at this multiple of the environment's own
+(below 1: the policy trains to settle closer and slower than the evaluations ask, a margin for a
+policy that would otherwise hover at the thresholds); the evaluations use the environment's own."""
+SAVE: str | None = None
+"""A folder to write each run's final policy to (``<run>_seed<seed>.zip``, Stable-Baselines3's
+format, for ``PPO.load``), or None."""
 STACK = 2
 """Observations the policy sees at once (Gymnasium's ``FrameStackObservation``): with 2 it sees
 how the arm moved over the last tick, which one observation (positions, no velocities) hides."""
@@ -120,7 +127,7 @@ def make(env_id: str, kwargs: dict[str, Any]) -> gymnasium.Env:
 
 def evaluate(model: BaseAlgorithm, env: gymnasium.Env, episodes: int) -> tuple[float, float, float]:
     """Success rate, mean return and mean final goal distance (mm) of the deterministic policy
-    over seeded episodes."""
+    over seeded episodes (each episode's final distance printed, for where the misses are)."""
     ok, returns, dist = 0, [], []
     for k in range(episodes):
         obs, _ = env.reset(seed=EVAL_SEED + k)
@@ -133,6 +140,7 @@ def evaluate(model: BaseAlgorithm, env: gymnasium.Env, episodes: int) -> tuple[f
         ok += bool(info["is_success"])
         returns.append(total)
         dist.append(1e3 * info["goal_distance_m"])
+    print("  final goal distances (mm):", " ".join(f"{d:.1f}" for d in sorted(dist)), flush=True)
     return ok / episodes, float(np.mean(returns)), float(np.mean(dist))
 
 
@@ -174,7 +182,10 @@ def train(name: str, steps: int, eval_every: int, episodes: int, seed: int) -> C
             flush=True,
         )
 
-    final = (probe.unwrapped.success_tolerance, probe.unwrapped.success_speed)
+    final = (
+        MARGIN * probe.unwrapped.success_tolerance,
+        MARGIN * probe.unwrapped.success_speed,
+    )
     trained = [e.unwrapped for e in vec.venv.envs]
 
     class Every(BaseCallback):
@@ -183,11 +194,12 @@ def train(name: str, steps: int, eval_every: int, episodes: int, seed: int) -> C
             self.next = eval_every
 
         def _on_step(self) -> bool:
+            tol, speed = final
             if CURRICULUM is not None:
                 done = min(1.0, self.num_timesteps / (CURRICULUM_SHARE * steps))
                 tol, speed = (a * (b / a) ** done for a, b in zip(CURRICULUM, final, strict=True))
-                for e in trained:
-                    e.success_tolerance, e.success_speed = tol, speed
+            for e in trained:
+                e.success_tolerance, e.success_speed = tol, speed
             if self.num_timesteps >= self.next:
                 self.next += eval_every
                 point()
@@ -195,6 +207,8 @@ def train(name: str, steps: int, eval_every: int, episodes: int, seed: int) -> C
 
     point()
     model.learn(total_timesteps=steps, callback=Every())
+    if SAVE is not None:
+        model.save(Path(SAVE) / f"{name}_seed{seed}.zip")
     if curve.points[-1].steps < model.num_timesteps:
         point()
     curve.wall_s = time.perf_counter() - start
@@ -209,14 +223,18 @@ def _setup(
     log_std: float,
     curriculum: tuple[float, float] | None,
     stack: int = 1,
+    margin: float = 1.0,
+    save: str | None = None,
 ) -> None:
     """A worker process's settings (what the command line changed in the parent)."""
-    global LOG_STD_INIT, CURRICULUM, STACK
+    global LOG_STD_INIT, CURRICULUM, STACK, MARGIN, SAVE
     RUNS.update(runs)
     PPO_ARGS.update(ppo)
     LOG_STD_INIT = log_std
     CURRICULUM = curriculum
     STACK = stack
+    MARGIN = margin
+    SAVE = save
 
 
 def _train(job: tuple[str, int, int, int, int]) -> Curve:
@@ -270,9 +288,18 @@ def main() -> None:
         "environment's own ('none': the environment's own throughout)",
     )
     ap.add_argument("--stack", type=int, default=STACK, help="observations stacked (frames)")
+    ap.add_argument(
+        "--margin",
+        type=float,
+        default=MARGIN,
+        help="the training success thresholds end at this multiple of the environment's own",
+    )
+    ap.add_argument("--save", metavar="DIR", help="write each run's final policy to this folder")
     args = ap.parse_args()
     if args.stack < 1:
         ap.error(f"--stack: expected at least 1, got {args.stack}")
+    if not 0.0 < args.margin <= 1.0:
+        ap.error(f"--margin: expected a number in (0, 1], got {args.margin}")
     for run in RUNS.values():
         run[1].update(json.loads(args.env))
     curriculum = None
@@ -282,7 +309,9 @@ def main() -> None:
         except ValueError:
             ap.error(f"--curriculum: expected MM,MM_S (two numbers), got {args.curriculum!r}")
         curriculum = (tol, speed)
-    _setup({}, json.loads(args.ppo), args.log_std, curriculum, args.stack)
+    _setup({}, json.loads(args.ppo), args.log_std, curriculum, args.stack, args.margin, args.save)
+    if args.save:
+        Path(args.save).mkdir(parents=True, exist_ok=True)
     # the table and the plot are written after the runs: a folder that is not there must not
     # cost them (the plot's savefig does not create it)
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
@@ -299,7 +328,7 @@ def main() -> None:
             args.jobs,
             mp_context=context,
             initializer=_setup,
-            initargs=(RUNS, PPO_ARGS, LOG_STD_INIT, CURRICULUM, STACK),
+            initargs=(RUNS, PPO_ARGS, LOG_STD_INIT, CURRICULUM, STACK, MARGIN, SAVE),
         ) as pool:
             curves = list(pool.map(_train, jobs))
     else:
@@ -325,6 +354,11 @@ def main() -> None:
             else f"training success tolerance and speed from {CURRICULUM[0] * 1e3:g} mm and "
             f"{CURRICULUM[1] * 1e3:g} mm/s down to the environment's own over the first "
             f"{CURRICULUM_SHARE:.0%} of the steps (evaluations at the environment's own); "
+        )
+        + (
+            ""
+            if MARGIN == 1.0
+            else f"training thresholds ending at {MARGIN:g} times the environment's own; "
         )
         + "training seed "
         f"{args.seed}. Each point: the deterministic policy on {args.episodes} episodes "
