@@ -154,6 +154,18 @@ def test_observations_are_normalised_by_the_documented_scales() -> None:
     assert env.observation_space.contains(obs) and si_env.observation_space.contains(si)
 
 
+@pytest.mark.parametrize("scale", [0.02, 0.005])
+def test_goal_offset_is_the_goal_less_the_tip_over_its_scale(scale: float) -> None:
+    target = np.array([0.3, 0.2, 0.4])
+    env = TargetReachEnv(goal_offset_scale=scale)
+    obs, _ = env.reset(seed=5, options={"target": target})
+    obs, *_ = env.step(_hold(env))
+    tip = obs["tip"] * ARM_LENGTH  # the hole frame: the base at z = -L
+    offset = (target - [0.0, 0.0, ARM_LENGTH]) - tip
+    assert obs["goal_offset"] == pytest.approx(offset / scale, rel=1e-5)
+    assert env.observation_scale("goal_offset") == pytest.approx(scale)
+
+
 def test_tendon_sensing_is_normalised_by_the_largest_change_and_max_tension() -> None:
     env = TargetReachEnv(sensing="tendons")
     si_env = TargetReachEnv(sensing="tendons", normalize=False)
@@ -468,6 +480,7 @@ def test_human_mode_opens_softsims_viewer() -> None:
         ({"progress_weight": -1.0}, r"progress_weight: expected a finite value in \[0, 1e\+06\]"),
         ({"success_bonus": math.nan}, "success_bonus: expected a finite number"),
         ({"tracking_scale": 0.0}, "tracking_scale: expected a finite value"),
+        ({"goal_offset_scale": 1.0}, r"goal_offset_scale: expected a finite value in \(0, 0.75\]"),
         ({"rim_contact_limit": 2.5}, "rim_contact_limit: expected an integer"),
         ({"time_limit": 1e9}, r"time_limit: expected a finite value in \[0.02, 3600\] s"),
         ({"render_size": (8, 8)}, r"render_size\[0\]: expected an integer >= 16"),

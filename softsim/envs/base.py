@@ -208,6 +208,8 @@ class SoftsimEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
         penetration_limit: environment penetration (m) past which the episode ends.
         tracking_weight, tracking_scale: the tracking term ``tracking_weight * exp(-e /
             tracking_scale)`` (e the distance from the plan's tip reference, m).
+        goal_offset_scale: the ``goal_offset`` key's scale (m) when normalised: the offset at
+            which the learner's input is 1, so a smaller one resolves the last millimetres better.
         progress_weight: reward per metre of approach to the goal in a step.
         rim_penalty: reward subtracted for each step with a hole-rim contact.
         penetration_weight: reward subtracted per metre of the deepest penetration, per step.
@@ -242,6 +244,7 @@ class SoftsimEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
         penetration_limit: float = PENETRATION_LIMIT,
         tracking_weight: float = TRACKING_WEIGHT,
         tracking_scale: float = TRACKING_SCALE,
+        goal_offset_scale: float = GOAL_OFFSET_SCALE,
         progress_weight: float = PROGRESS_WEIGHT,
         rim_penalty: float = RIM_PENALTY,
         penetration_weight: float = PENETRATION_WEIGHT,
@@ -291,6 +294,7 @@ class SoftsimEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
         )
         self.tracking_weight = _weight("tracking_weight", tracking_weight)
         self.tracking_scale = _bounded("tracking_scale", tracking_scale, length, "m")
+        self.goal_offset_scale = _bounded("goal_offset_scale", goal_offset_scale, length, "m")
         self.progress_weight = _weight("progress_weight", progress_weight)
         self.rim_penalty = _weight("rim_penalty", rim_penalty)
         self.penetration_weight = _weight("penetration_weight", penetration_weight)
@@ -487,8 +491,8 @@ class SoftsimEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
             keys["insertion_reference"] = slide
         keys["goal"] = position
         if "tip" in gives:
-            reach = (reach_hi - reach_lo) * length / GOAL_OFFSET_SCALE
-            keys["goal_offset"] = box(GOAL_OFFSET_SCALE, -reach, reach, 3)
+            reach = (reach_hi - reach_lo) * length / self.goal_offset_scale
+            keys["goal_offset"] = box(self.goal_offset_scale, -reach, reach, 3)
         keys["time"] = box(self.time_limit, 0.0, 1.0, 1)
         return OrderedDict((k, keys[k]) for k in OBSERVATION_ORDER if k in keys)
 
