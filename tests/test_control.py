@@ -133,7 +133,17 @@ def test_the_tick_interpolation_is_a_search_of_the_plan_times() -> None:
     ctrl = control.Controller()
     ctrl._t = times
     rng = np.random.default_rng(0)
-    ticks = [*np.arange(-0.2, 4.5, 0.05), 4.0, 0.5, 0.5, -1.0, 2.0, *rng.uniform(-1, 5, 200)]
+    exact = [0.3, 1.0, 1.25, 1.5, 2.0, 3.0, 4.0]  # in order, each on a sample after the last
+    ticks = [
+        *exact,
+        *np.arange(-0.2, 4.5, 0.05),
+        4.0,
+        0.5,
+        0.5,
+        -1.0,
+        2.0,
+        *rng.uniform(-1, 5, 200),
+    ]
     for t in ticks:
         assert ctrl._interp(float(t)) == searched(float(t)), t
     ctrl._t = times[:3] * 2.0  # a controller's new times are searched, not the old ones
