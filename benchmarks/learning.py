@@ -57,7 +57,7 @@ PPO_ARGS: dict[str, Any] = {
     "n_steps": 512,
     "batch_size": 256,
     "n_epochs": 10,
-    "learning_rate": 1e-3,
+    "learning_rate": 3e-4,
     "gamma": 0.99,
     "gae_lambda": 0.95,
     "clip_range": 0.2,
@@ -81,10 +81,12 @@ is seldom as slow as 10 mm/s, and in trial runs a curriculum of the tolerance al
 very same policy as none (no training episode succeeded either way)."""
 CURRICULUM_SHARE = 0.6
 """Share of the budget over which the curriculum's tolerance shrinks."""
-MARGIN = 1.0
+MARGIN = 0.5
 """The training environments' success thresholds end at this multiple of the environment's own
 (below 1: the policy trains to settle closer and slower than the evaluations ask, a margin for a
-policy that would otherwise hover at the thresholds); the evaluations use the environment's own."""
+policy that would otherwise stall just outside them); the evaluations use the environment's own.
+With the learning rate of 3e-4, 0.5 raised the mean success over training seeds 0-2 from 28% to
+42% at best and from 17% to 32% at the end (docs/envs.md)."""
 SAVE: str | None = None
 """A folder to write each run's final policy to (``<run>_seed<seed>.zip``, Stable-Baselines3's
 format, for ``PPO.load``), or None."""

@@ -36,17 +36,17 @@ def make() -> gymnasium.Env:
 
 
 class Curriculum(BaseCallback):
-    """Success tolerance and speed from 20 mm and 1 m/s down to the task's 2 mm and 10 mm/s over
-    60% of the budget: under exploration noise the tip is never slow enough to succeed."""
+    """Success tolerance and speed from 20 mm and 1 m/s to half the task's 2 mm and 10 mm/s over
+    60% of the budget: exploring, the tip is seldom slow enough; the margin keeps it settling."""
 
     def __init__(self, steps: int) -> None:
         super().__init__()
         self.span = 0.6 * steps
 
     def _on_step(self) -> bool:
-        f = 10.0 ** (2.0 * (1.0 - min(1.0, self.num_timesteps / self.span)))  # 100 -> 1
+        f = min(1.0, self.num_timesteps / self.span)  # 0 -> 1: to 1 mm and 5 mm/s, geometrically
         for e in self.training_env.venv.envs:
-            e.unwrapped.success_tolerance, e.unwrapped.success_speed = 2e-3 * f**0.5, 0.01 * f
+            e.unwrapped.success_tolerance, e.unwrapped.success_speed = 0.02 * 0.05**f, 0.005**f
         return True
 
 
@@ -60,7 +60,7 @@ def main() -> None:
     vec = make_vec_env(make, n_envs=4, seed=args.seed)
     vec = VecNormalize(vec, norm_obs=False, norm_reward=True)  # rewards scaled, obs already are
     model = PPO(  # the learning rate falls to 0 at the end of the budget
-        "MlpPolicy", vec, n_steps=512, batch_size=256, learning_rate=lambda left: 1e-3 * left,
+        "MlpPolicy", vec, n_steps=512, batch_size=256, learning_rate=lambda left: 3e-4 * left,
         policy_kwargs={"net_arch": [128, 128], "log_std_init": -1.0}, seed=args.seed, verbose=1,
     )  # fmt: skip
     model.learn(total_timesteps=args.steps, callback=Curriculum(args.steps))
