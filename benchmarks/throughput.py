@@ -189,8 +189,14 @@ def main() -> None:
         "\n### Where a tick of the pipe crossing goes\n",
         "One more run of `pipe_crossing` with each stage of the loop timed (us per control tick of "
         "two physics steps). With every stage but the controller's command gone, the ratio would "
-        f"be {ceiling:.3f}: the closed loop's own arithmetic alone keeps a Python loop under the "
-        "target on this scene.\n",
+        f"be {ceiling:.3f}: "
+        + (
+            "the closed loop's own arithmetic alone keeps a Python loop under the target on this "
+            "scene.\n"
+            if ceiling < LOOP_TARGET
+            else f"the command alone would leave the target ({LOOP_TARGET}) in reach; the "
+            "measurement, the checks and the stepper's Python together keep the loop under it.\n"
+        ),
         "| stage | us per tick |",
         "|---|---|",
         *stage_rows,
