@@ -108,7 +108,9 @@ class ClosedLoop(Compensated):
         """The plan tables a tick interpolates, side by side in one table with its differences
         between samples (one interpolation per tick instead of four), the entry targets' finite
         flags and the slide rates as Python values, and the correction's bounds: what
-        :meth:`command` reads each tick, every number the same as from the separate tables."""
+        :meth:`command` reads each tick, every number the same as from the separate tables.
+        Built at the end of :meth:`prepare`: a subclass that changes a table afterwards calls it
+        again."""
         sc = self.scene
         nj = self.z.size
         ff = self._dl if sc.actuator == "length" else self._force
