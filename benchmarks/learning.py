@@ -351,16 +351,21 @@ def main() -> None:
         f"False)`), {', '.join(f'{k}={v}' for k, v in PPO_ARGS.items())}, the learning rate "
         f"falling linearly to 0 over the {args.steps} steps, log_std_init={LOG_STD_INIT}; "
         + (
-            ""
+            (
+                ""
+                if MARGIN == 1.0
+                else f"training thresholds {MARGIN:g} times the environment's own; "
+            )
             if CURRICULUM is None
             else f"training success tolerance and speed from {CURRICULUM[0] * 1e3:g} mm and "
-            f"{CURRICULUM[1] * 1e3:g} mm/s down to the environment's own over the first "
-            f"{CURRICULUM_SHARE:.0%} of the steps (evaluations at the environment's own); "
-        )
-        + (
-            ""
-            if MARGIN == 1.0
-            else f"training thresholds ending at {MARGIN:g} times the environment's own; "
+            f"{CURRICULUM[1] * 1e3:g} mm/s down to "
+            + (
+                "the environment's own"
+                if MARGIN == 1.0
+                else f"{MARGIN:g} times the environment's own"
+            )
+            + f" over the first {CURRICULUM_SHARE:.0%} of the steps (evaluations at the "
+            "environment's own); "
         )
         + "training seed "
         f"{args.seed}. Each point: the deterministic policy on {args.episodes} episodes "
