@@ -20,6 +20,7 @@ from gymnasium.utils.env_checker import check_env  # noqa: E402
 from gymnasium.utils.passive_env_checker import env_render_passive_checker  # noqa: E402
 
 import softsim.envs  # noqa: E402
+import softsim.sim.runner  # noqa: E402
 from softsim import metrics, scenario  # noqa: E402
 from softsim.envs import (  # noqa: E402
     ACTION_SPACES,
@@ -185,7 +186,7 @@ def test_flat_order_is_the_documented_one() -> None:
     vector, _ = flat.reset(seed=0)
     obs = env.unwrapped._observe(
         env.unwrapped._sensor.read(
-            softsim.envs.base.measure(env.unwrapped.scene, env.unwrapped.data)
+            softsim.sim.runner.measure(env.unwrapped.scene, env.unwrapped.data)
         )
     )
     assert np.array_equal(vector, np.concatenate([obs[k] for k in keys]))
@@ -379,7 +380,7 @@ def test_record_gives_a_trajectory_render_report_and_view_accept(tmp_path: Path)
     assert traj.status == "completed" and traj.meta["success"]
     assert traj.n_samples == round(traj.time[-1] * RATE) + 1
     assert np.array_equal(
-        traj.tip_position[-1], softsim.envs.base.measure(inner.scene, inner.data).tip
+        traj.tip_position[-1], softsim.sim.runner.measure(inner.scene, inner.data).tip
     )
     assert np.allclose(traj.targets[-1], inner.goal)
     path = traj.save(tmp_path / "episode.npz")

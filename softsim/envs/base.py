@@ -44,7 +44,7 @@ from softsim.plan import Plan, backbone_points
 from softsim.render import TRACK_CAMERA, FrameOverlays, FrameRenderer
 from softsim.render.overlays import OverlayDrawer
 from softsim.scenario import Scenario, load
-from softsim.sim.runner import instability, measure, warning_counts
+from softsim.sim.runner import Measurer, instability, warning_counts
 from softsim.sim.scene import Scene
 
 if TYPE_CHECKING:
@@ -317,6 +317,7 @@ class SoftsimEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
             )
 
         self.scene: Scene = build_scene(self.scenario)
+        self._measure = Measurer(self.scene)  # the run loop's: indices and frame resolved once
         m = self.scene.model
         self.model = m
         self.data = mujoco.MjData(m)
@@ -602,7 +603,7 @@ class SoftsimEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
             dataclasses.replace(self._sensing, seed=seed), self.scenario.control.rate
         )
         self._sensor.reset(self.scene_info)
-        meas = measure(self.scene, d)
+        meas = self._measure(d)
         self._prev_tip = meas.tip
         self._prev_distance = float(np.linalg.norm(meas.tip - self.goal))
         self._reference()
@@ -649,7 +650,7 @@ class SoftsimEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
         rim, pen = self._contacts()
         if rim:
             self._rim_steps += 1
-        meas = measure(self.scene, d)
+        meas = self._measure(d)
         speed = float(np.linalg.norm(meas.tip - self._prev_tip)) / self.tick
         self._prev_tip = meas.tip
         error = float(np.linalg.norm(meas.tip - self._reference()[2]))
@@ -777,7 +778,7 @@ class SoftsimEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
         t = float(self.data.time)
         self._status = f"unstable: {cause} at t = {t:.4f} s"
         self._done = True
-        meas = measure(self.scene, self.data)
+        meas = self._measure(self.data)
         finite = {
             f.name: np.nan_to_num(getattr(meas, f.name))
             for f in dataclasses.fields(meas)

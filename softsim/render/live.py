@@ -34,7 +34,7 @@ from softsim.plan import Plan, backbone_points
 from softsim.render.engine import FrameOverlays
 from softsim.render.overlays import OverlayDrawer, simplify_polyline
 from softsim.render.replay import Replay
-from softsim.sim.runner import Stepper, instability, measure, warning_counts
+from softsim.sim.runner import Measurer, Stepper, instability, warning_counts
 from softsim.sim.scene import Scene
 
 KEYS = (
@@ -150,6 +150,7 @@ class LiveRun:
         self.preroll = preroll
         self.end_time = plan.end_time if duration is None else float(duration)
         self._stepper = Stepper(scene, self.steps_per_tick)  # the runner's own tick
+        self._measure = Measurer(scene)
         self.reset()
 
     def reset(self) -> None:
@@ -201,8 +202,8 @@ class LiveRun:
 
     def _advance(self, t_plan: float) -> bool:
         """Command at ``t_plan``, the tick's physics steps, the stability check."""
-        scene, data = self.scene, self.data
-        meas = measure(scene, data) if self.controller.needs_measurement else None
+        data = self.data
+        meas = self._measure(data) if self.controller.needs_measurement else None
         cmd = self.controller.command(t_plan, meas)
         self._apply(cmd)
         self._stepper.step(data, cmd)

@@ -84,6 +84,8 @@ class Measurer:
         diag = np.diag(self.rot).copy()
         flips = np.array_equal(self.rot, np.diag(diag)) and bool(np.all(np.abs(diag) == 1.0))
         self.sign = diag if flips else None
+        # the entry crossing's (x, y) signs and shift as Python floats
+        self._sign_xy = (*diag[:2].tolist(), *self.shift[:2].tolist()) if flips else None
         self.ends = scene.segment_end_bodies
         self.bodies = scene.backbone_bodies
         self.tip = scene.tip_site
@@ -133,7 +135,7 @@ class Measurer:
                     a, b = body[j, :2], body[j + 1, :2]
                     return a + f * (b - a)
                 # the two bodies' (x, y) in Python floats: the same operations as on arrays
-                (sx, sy), (hx, hy) = sign[:2].tolist(), shift[:2].tolist()
+                sx, sy, hx, hy = self._sign_xy
                 (ax, ay, _), (bx, by, _) = xpos[j : j + 2].tolist()
                 ax, ay, bx, by = ax * sx + hx, ay * sy + hy, bx * sx + hx, by * sy + hy
                 return np.array([ax + f * (bx - ax), ay + f * (by - ay)])

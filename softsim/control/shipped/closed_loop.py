@@ -107,17 +107,20 @@ class ClosedLoop(Compensated):
     def _tick_tables(self) -> None:
         """The plan tables a tick interpolates, side by side in one table with its differences
         between samples (one interpolation per tick instead of four), the entry targets' finite
-        flags and the slide rates as Python values, and the correction's bounds: what
+        flags and the slide rates as Python values, the correction's bounds and the bending
+        stiffnesses (the tension motors' force per correction): what
         :meth:`command` reads each tick, every number the same as from the separate tables.
         Built at the end of :meth:`prepare`: a subclass that changes a table afterwards calls it
         again."""
         sc = self.scene
         nj = self.z.size
-        ff = self._dl if sc.actuator == "length" else self._force
+        ns = self._t.size
+        ff = np.asarray(self._dl if sc.actuator == "length" else self._force, float).reshape(ns, -1)
         parts = [self._tip_ref, self._ref, ff, self._slide[:, None]]
-        table = np.concatenate([np.asarray(q, float).reshape(self._t.size, -1) for q in parts], 1)
+        table = np.concatenate([np.asarray(q, float).reshape(ns, -1) for q in parts], 1)
         self._table, self._table_step = table, table[1:] - table[:-1]
-        self._cols = (3 + nj, 3 + nj + ff.reshape(self._t.size, -1).shape[1])
+        self._cols = (3 + nj, 3 + nj + ff.shape[1])
+        self._k = stiffness_diagonal(sc.design)
         self._entry_ok = None if self._entry is None else np.isfinite(self._entry).all(1).tolist()
         self._slide_rates = self._slide_rate.tolist()
         self._low = -self._limit
@@ -241,7 +244,7 @@ class ClosedLoop(Compensated):
         if sc.actuator == "length":
             dl = row[c_ref:c_ff] + self._a @ zw
             return Command(slide, self._to_ctrl(dl), self._dl_rate[i], self._slide_rates[i])
-        force = row[c_ref:c_ff] + stiffness_diagonal(sc.design) * zw
+        force = row[c_ref:c_ff] + self._k * zw
         tension = static_tensions(self._jl[i], force, g.pretension)
         return Command(slide, self._tension_ctrl(tension), self._tff_rate[i], self._slide_rates[i])
 
